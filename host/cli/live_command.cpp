@@ -38,6 +38,9 @@ struct LiveOptions {
   std::string format = "table";
   bool quiet = false;
   std::string record;
+  bool reconnect = false;
+  std::optional<double> reconnect_timeout_s;
+  bool record_only = false;  // `magav record`: the recording is the product; a summary instead of the report
 };
 
 // The status line of the live view: short enough for an 80-column terminal, so that redrawing in place
@@ -126,8 +129,27 @@ int RunLive(const LiveOptions& options) {
     std::fputs(screen.c_str(), stderr);
     std::fflush(stderr);
   };
-  const DeviceRunOptions run_options{options.sim.rate_hz, slots};
-  const bool started = RunDevice(session, run_options, sink, show_progress ? progress : ProgressSink{}, &run, &error);
+  DeviceRunOptions run_options;
+  run_options.rate_hz = options.sim.rate_hz;
+  run_options.slots = slots;
+  run_options.reconnect = options.reconnect;
+  if (options.reconnect_timeout_s) {
+    run_options.reconnect_timeout =
+        std::chrono::milliseconds(std::llround(*options.reconnect_timeout_s * 1000.0));
+  }
+  ReconnectSinks reconnect_sinks;
+  reconnect_sinks.lost = [&](const std::string& why) {
+    if (show_progress && drawn_lines > 0) std::fprintf(stderr, "\033[%dA\r\033[J", drawn_lines);
+    drawn_lines = 0;
+    std::fprintf(stderr, "magav: %s; waiting for it to come back (Ctrl-C ends the run)\n", why.c_str());
+  };
+  reconnect_sinks.resuming = [&](uint64_t gap, const std::string& why) {
+    if (recorder) recorder->RecordResume(gap, why);
+    std::fprintf(stderr, "magav: the device is back; the stream goes on after a gap of %llu readings\n",
+                 static_cast<unsigned long long>(gap));
+  };
+  const bool started = RunDevice(session, run_options, sink, show_progress ? progress : ProgressSink{}, &run, &error,
+                                 reconnect_sinks);
   if (show_progress && drawn_lines > 0) std::fprintf(stderr, "\033[%dA\r\033[J", drawn_lines);
   std::string record_error;
   if (recorder && !writer.Close(&record_error) && recorder->record_ok()) {
@@ -155,8 +177,17 @@ int RunLive(const LiveOptions& options) {
   // No data are kept online, so the noise exponent for the intervals comes from the local slope.
   AddSlopeBasedUncertainty(result, snapshot.samples + snapshot.missing + 1);
   // The results of what was received are printed even if the stream broke off.
-  const std::string text = report::Format(result, *format);
-  std::fwrite(text.data(), 1, text.size(), stdout);
+  if (options.record_only) {
+    const stream::StreamCounters& c = *result.stream;
+    std::printf("magav: recorded %llu readings at %g Hz to %s: %llu gaps (%llu readings missing), %llu CRC errors, "
+                "%llu reconnections\n",
+                static_cast<unsigned long long>(c.samples), rate, options.record.c_str(),
+                static_cast<unsigned long long>(c.gaps), static_cast<unsigned long long>(c.missing),
+                static_cast<unsigned long long>(c.bad_crc), static_cast<unsigned long long>(run.reconnects));
+  } else {
+    const std::string text = report::Format(result, *format);
+    std::fwrite(text.data(), 1, text.size(), stdout);
+  }
   std::fflush(stdout);
   if (run.interrupted) {
     std::fprintf(stderr, "magav: interrupted after %llu readings\n", static_cast<unsigned long long>(run.slots));
@@ -166,17 +197,27 @@ int RunLive(const LiveOptions& options) {
   return 0;
 }
 
+void AddAcquisitionOptions(CLI::App& sub, LiveOptions& options) {
+  sub.add_option("--device", options.device, "Device: sim, serial:PATH, usb, hid or file:PATH (a recording)")
+      ->capture_default_str();
+  AddSimDeviceOptions(sub, options.sim);
+  sub.add_option("--duration", options.duration_s, "Seconds to acquire (default: until Ctrl-C)");
+  sub.add_flag("--reconnect", options.reconnect,
+               "When the device is lost, wait for it to come back and resume (the gap is recorded)");
+  sub.add_option("--reconnect-timeout", options.reconnect_timeout_s,
+                 "Seconds to wait for a lost device with --reconnect (default: until Ctrl-C)")
+      ->check(CLI::PositiveNumber);
+  sub.add_flag("--quiet", options.quiet, "No progress display");
+}
+
 }  // namespace
 
 void AddLiveCommand(CLI::App& app, int* exit_code) {
   auto options = std::make_shared<LiveOptions>();
   CLI::App* sub = app.add_subcommand("live", "Stream from a device into the online Allan accumulator");
-  sub->add_option("--device", options->device, "Device: sim, serial:PATH, usb, hid or file:PATH (a recording)")
-      ->capture_default_str();
   sub->add_option("--record", options->record,
                   "Record every packet received to FILE (native format, flushed as it goes; replay with file:FILE)");
-  AddSimDeviceOptions(*sub, options->sim);
-  sub->add_option("--duration", options->duration_s, "Seconds to acquire (default: until Ctrl-C)");
+  AddAcquisitionOptions(*sub, *options);
   sub->add_option("--max-tau", options->max_tau_s,
                   "Longest tau in seconds kept without --duration (bounds the overlapping accumulator's memory)")
       ->capture_default_str();
@@ -185,7 +226,16 @@ void AddLiveCommand(CLI::App& app, int* exit_code) {
   sub->add_option("--format", options->format, "Output: table, csv or json")
       ->check(CLI::IsMember({"table", "csv", "json"}))
       ->capture_default_str();
-  sub->add_flag("--quiet", options->quiet, "No progress display");
+  sub->callback([options, exit_code] { *exit_code = RunLive(*options); });
+}
+
+void AddRecordCommand(CLI::App& app, int* exit_code) {
+  auto options = std::make_shared<LiveOptions>();
+  options->record_only = true;
+  CLI::App* sub = app.add_subcommand(
+      "record", "Record a device's stream to a native recording (as live --record, with a summary instead of the report)");
+  sub->add_option("--out,-o", options->record, "The recording to write (never replaced if it exists)")->required();
+  AddAcquisitionOptions(*sub, *options);
   sub->callback([options, exit_code] { *exit_code = RunLive(*options); });
 }
 

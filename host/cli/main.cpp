@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   AddSimCommand(app, &exit_code);
   AddAnalyzeCommand(app, &exit_code);
   AddLiveCommand(app, &exit_code);
+  AddRecordCommand(app, &exit_code);
   AddCompareCommand(app, &exit_code);
   AddExportCommand(app, &exit_code);
   AddDevicesCommand(app, &exit_code);

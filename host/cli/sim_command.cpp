@@ -89,7 +89,10 @@ int RunSim(const SimCommandOptions& options) {
     }
     if (buffer.size() >= (1u << 20)) flush();
   };
-  if (!RunDevice(session, {options.device.rate_hz, *slots}, sink, nullptr, &run, &error)) return Fail(error);
+  DeviceRunOptions run_options;
+  run_options.rate_hz = options.device.rate_hz;
+  run_options.slots = *slots;
+  if (!RunDevice(session, run_options, sink, nullptr, &run, &error)) return Fail(error);
   flush();
   if (write_failed) return Fail(error.empty() ? "cannot write to standard output" : error);
   if (!options.out.empty() && !file.Commit(&error)) return Fail(error);

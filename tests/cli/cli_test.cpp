@@ -434,4 +434,60 @@ TEST_F(CliTest, DeviceChoiceErrors) {
   ExpectCleanError(Magav("export plain.txt"), "not a magav recording");
 }
 
+// `magav record --reconnect` through a stable port name (like /dev/serial/by-id/...): the device process is
+// killed (unplugged) and another one, power-cycled, appears under a new pty; the recording goes on after a gap.
+TEST_F(CliTest, RecordWithReconnectResumesWhenTheDeviceComesBack) {
+  const fs::path port = dir_ / "port";
+  const auto point_port_to = [&](const std::string& target) {
+    const fs::path temporary = dir_ / "port.new";
+    fs::remove(temporary);
+    fs::create_symlink(target, temporary);
+    fs::rename(temporary, port);
+  };
+  const PtyDevice first = StartPtyDevice(dir_, "--core ribbon --seed 8 --realtime");
+  ASSERT_GT(first.pid, 0);
+  ASSERT_FALSE(first.path.empty());
+  point_port_to(first.path);
+  const std::string command = "cd '" + dir_.string() + "' && ('" MAGAV_BINARY "' record --device serial:" +
+                              port.string() + " --duration 4 --reconnect --reconnect-timeout 20 --out r.mgv --quiet" +
+                              " > r.out 2> r.err; echo $? > r.rc) > /dev/null 2>&1 &";
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  ::usleep(1500000);
+  ::kill(first.pid, SIGKILL);
+  ::usleep(500000);
+  const PtyDevice second = StartPtyDevice(dir_, "--core ribbon --seed 8 --realtime");
+  ASSERT_GT(second.pid, 0);
+  point_port_to(second.path);
+  for (int i = 0; i < 600 && !fs::exists(dir_ / "r.rc"); ++i) ::usleep(50000);  // hang guard: 30 s
+  ::kill(second.pid, SIGTERM);
+  ASSERT_TRUE(fs::exists(dir_ / "r.rc"));
+  EXPECT_EQ(Slurp(dir_ / "r.rc"), "0\n") << Slurp(dir_ / "r.err");
+  EXPECT_NE(Slurp(dir_ / "r.out").find("1 reconnections"), std::string::npos) << Slurp(dir_ / "r.out");
+  const std::string err = Slurp(dir_ / "r.err");
+  EXPECT_NE(err.find("waiting for it to come back"), std::string::npos) << err;
+  EXPECT_NE(err.find("the device is back"), std::string::npos) << err;
+
+  const CommandResult analyzed = Magav("analyze r.mgv --format json");
+  ASSERT_EQ(analyzed.status, 0) << analyzed.err;
+  const auto j = nlohmann::json::parse(analyzed.out);
+  // Every slot live took, and the few samples that arrived after the last one it needed (the recording keeps
+  // everything received).
+  const uint64_t slots = j["samples"].get<uint64_t>() + j["missing"].get<uint64_t>();
+  EXPECT_GE(slots, 4000u);
+  EXPECT_LE(slots, 4100u);
+  EXPECT_GE(j["missing"].get<uint64_t>(), 400u);  // at least the 0.5 s the port had no device
+}
+
+TEST_F(CliTest, RecordAndReconnectErrors) {
+  ExpectCleanError(Magav("record --device sim --duration 1"), "--out");
+  ExpectCleanError(Magav("live --device sim --duration 1 --reconnect"), "--reconnect");
+  const CommandResult recorded = Magav("record --device sim --duration 1 --out a.mgv");
+  ASSERT_EQ(recorded.status, 0) << recorded.err;
+  EXPECT_NE(recorded.out.find("recorded 1000 readings"), std::string::npos) << recorded.out;
+  ExpectCleanError(Magav("record --device sim --duration 1 --out a.mgv"), "a.mgv");  // never replaced
+  const CommandResult analyzed = Magav("analyze a.mgv --format json");
+  ASSERT_EQ(analyzed.status, 0) << analyzed.err;
+  EXPECT_EQ(nlohmann::json::parse(analyzed.out)["samples"].get<uint64_t>(), 1000u);
+}
+
 }  // namespace

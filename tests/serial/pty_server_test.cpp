@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -285,6 +286,74 @@ TEST(PtyServerCorruptionTest, DamagedBytesGiveExplicitGapsAndOnlyCorrectSamples)
               static_cast<unsigned long long>(counters.bad_packets),
               static_cast<unsigned long long>(transport->resyncs()), static_cast<unsigned long long>(damage.flipped),
               static_cast<unsigned long long>(damage.dropped));
+}
+
+
+// A stable name for the port, as udev's /dev/serial/by-id/ links are for a USB serial adapter: it follows the
+// device when it comes back under another /dev/pts (or /dev/ttyACM) number.
+class PortLink {
+ public:
+  PortLink() : path_("/tmp/magav-port-link-" + std::to_string(::getpid())) { std::remove(path_.c_str()); }
+  ~PortLink() { std::remove(path_.c_str()); }
+  bool PointTo(const std::string& target) {
+    const std::string temporary = path_ + ".new";
+    std::remove(temporary.c_str());
+    return ::symlink(target.c_str(), temporary.c_str()) == 0 && std::rename(temporary.c_str(), path_.c_str()) == 0;
+  }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+TEST(PtyServerProcessTest, ReopenFindsTheDeviceAgainAfterItWasUnpluggedAndResumesTheStream) {
+  ASSERT_EQ(Reference().size(), kReferenceSamples);
+  PortLink link;
+  auto first = std::make_unique<testing::ServerProcess>(MAGAV_PTY_SERVER, "ribbon", kSeed);
+  ASSERT_TRUE(first->ok()) << first->error();
+  ASSERT_TRUE(link.PointTo(first->slave_path()));
+  std::string error;
+  auto transport = SerialTransport::Open(link.path(), &error);
+  ASSERT_NE(transport, nullptr) << error;
+  EXPECT_TRUE(transport->reconnectable());
+  device::DeviceSession session(*transport);
+  protocol::IdentifyInfo info{};
+  ASSERT_TRUE(session.Identify(&info, &error)) << error;
+  ASSERT_TRUE(session.Start(&error)) << error;
+  std::vector<StreamEvent> events;
+  ASSERT_EQ(CollectSlots(session, 1000, events), TransportStatus::kOk) << session.last_error();
+  first->KillAndWait(SIGKILL);  // unplugged
+  EXPECT_EQ(CollectSlots(session, UINT64_MAX, events, /*max_idle_polls=*/10), TransportStatus::kClosed);
+  const uint64_t before = session.counters().samples;
+
+  // Not back yet: Reopen gives up after its timeout.
+  first.reset();
+  EXPECT_EQ(transport->Reopen(std::chrono::milliseconds(300)), TransportStatus::kTimeout);
+  // Back (a power-cycled device under another pty): the same path reaches it, and the stream resumes.
+  testing::ServerProcess second(MAGAV_PTY_SERVER, "ribbon", kSeed);
+  ASSERT_TRUE(second.ok()) << second.error();
+  ASSERT_TRUE(link.PointTo(second.slave_path()));
+  ASSERT_EQ(transport->Reopen(std::chrono::milliseconds(5000)), TransportStatus::kOk) << transport->last_error();
+  ASSERT_TRUE(session.Identify(&info, &error)) << error;
+  EXPECT_FALSE(info.streaming);
+  constexpr uint64_t kGap = 250;
+  ASSERT_TRUE(session.Resume(kGap, &error)) << error;
+  std::vector<StreamEvent> resumed;
+  ASSERT_EQ(CollectSlots(session, kGap + 500, resumed), TransportStatus::kOk) << session.last_error();
+  ASSERT_GE(resumed.size(), 2u);
+  EXPECT_EQ(resumed[0].kind, StreamEvent::Kind::kGap);
+  EXPECT_EQ(resumed[0].index, before);
+  EXPECT_EQ(resumed[0].count, kGap);
+  // The new stream starts over at the device's first sample, right after the gap.
+  for (size_t i = 1; i < resumed.size() && i <= 500; ++i) {
+    ASSERT_EQ(resumed[i].kind, StreamEvent::Kind::kSample);
+    ASSERT_EQ(resumed[i].index, before + kGap + (i - 1));
+    ASSERT_TRUE(SameRecord(resumed[i].record, Reference()[i - 1], 1)) << i;
+  }
+  EXPECT_EQ(session.counters().restarts, 1u);
+  EXPECT_EQ(session.counters().disconnected, kGap);
+  EXPECT_EQ(session.counters().duplicates, 0u);
+  ASSERT_TRUE(session.Stop(&error)) << error;
 }
 
 }  // namespace

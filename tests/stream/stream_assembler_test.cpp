@@ -100,4 +100,51 @@ TEST(StreamAssembler, DecodeFailuresAreCountedByKind) {
 }
 
 }  // namespace
+
+// A device lost and back (--reconnect) restarts its index at 0; the new stream goes on after the gap.
+TEST(StreamAssembler, AResumedStreamContinuesAfterTheGapWithoutConcatenation) {
+  StreamAssembler assembler;
+  std::vector<StreamEvent> events;
+  assembler.Accept(Block(0, 5, 0), events);
+  assembler.Accept(Block(5, 5, 2), events);  // the old stream had a device drop count of 2
+  assembler.Resume(7, events);
+  assembler.Accept(Block(0, 5, 0), events);  // index 0 and dropped_total 0 again: a new stream
+  assembler.Accept(Block(5, 5, 0), events);
+  ASSERT_EQ(events.size(), 21u);
+  EXPECT_EQ(events[10].kind, StreamEvent::Kind::kGap);
+  EXPECT_EQ(events[10].index, 10u);
+  EXPECT_EQ(events[10].count, 7u);
+  for (uint64_t i = 0; i < 10; ++i) {
+    EXPECT_EQ(events[11 + i].kind, StreamEvent::Kind::kSample);
+    EXPECT_EQ(events[11 + i].index, 17 + i);
+    EXPECT_EQ(events[11 + i].record.field_pt[0], static_cast<int32_t>(i));
+  }
+  const StreamCounters& c = assembler.counters();
+  EXPECT_EQ(c.restarts, 1u);
+  EXPECT_EQ(c.disconnected, 7u);
+  EXPECT_EQ(c.missing, 7u);
+  EXPECT_EQ(c.gaps, 1u);
+  EXPECT_EQ(c.duplicates, 0u);  // the restarted indices are not taken for repeats
+  EXPECT_EQ(c.device_dropped, 0u);
+  EXPECT_EQ(assembler.next_index(), 27u);
+}
+
+TEST(StreamAssembler, AResumeWithoutAGapAndAJumpAfterIt) {
+  StreamAssembler assembler;
+  std::vector<StreamEvent> events;
+  assembler.Accept(Block(0, 5), events);
+  assembler.Resume(0, events);
+  EXPECT_EQ(events.size(), 5u);  // no gap event for an empty gap
+  assembler.Accept(Block(3, 5, 1), events);  // the new stream lost 3 samples, 1 dropped by the device
+  ASSERT_EQ(events.size(), 11u);
+  EXPECT_EQ(events[5].kind, StreamEvent::Kind::kGap);
+  EXPECT_EQ(events[5].index, 5u);
+  EXPECT_EQ(events[5].count, 3u);
+  EXPECT_EQ(events[6].index, 8u);
+  EXPECT_EQ(assembler.counters().device_dropped, 1u);
+  EXPECT_EQ(assembler.counters().link_lost, 2u);
+  EXPECT_EQ(assembler.counters().disconnected, 0u);
+  EXPECT_EQ(assembler.counters().restarts, 1u);
+}
+
 }  // namespace magav::stream

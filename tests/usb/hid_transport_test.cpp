@@ -158,5 +158,24 @@ TEST(HidTransport, FailureOfAVanishedDeviceIsUnplugged) {
   EXPECT_EQ(f.transport->last_error(), "device unplugged");
 }
 
+TEST(HidTransport, ReopenWaitsForTheSameSerialNumberUnderANewPath) {
+  Fixture f;  // no serial asked: the first interface 0 found, MAGAV-0002
+  ASSERT_TRUE(f.transport) << f.error;
+  EXPECT_TRUE(f.transport->reconnectable());
+  f.fake->unplug_on_failure = true;
+  f.fake->reads.push_back({-1, {}});
+  std::vector<uint8_t> packet;
+  ASSERT_EQ(f.transport->Receive(packet, 10ms), TransportStatus::kClosed);
+  // Gone: Reopen gives up after its timeout.
+  EXPECT_EQ(f.transport->Reopen(150ms), TransportStatus::kTimeout);
+  // Another magav appears first; then ours comes back under another hidraw node. Only ours is taken.
+  f.fake->interfaces = {Interface(0, "MAGAV-0001", "/dev/hidraw8")};
+  EXPECT_EQ(f.transport->Reopen(150ms), TransportStatus::kTimeout);
+  f.fake->interfaces.push_back(Interface(0, "MAGAV-0002", "/dev/hidraw9"));
+  ASSERT_EQ(f.transport->Reopen(1000ms), TransportStatus::kOk) << f.transport->last_error();
+  EXPECT_EQ(f.fake->opened_path, "/dev/hidraw9");
+  EXPECT_EQ(f.transport->Send(kIdentifyRequest), TransportStatus::kOk);
+}
+
 }  // namespace
 }  // namespace magav::usb

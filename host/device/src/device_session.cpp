@@ -7,6 +7,8 @@ namespace magav::device {
 using protocol::PacketType;
 
 bool DeviceSession::Dispatch(const std::vector<uint8_t>& packet, protocol::PacketView* view) {
+  // A replayed recording says where the recorded stream resumed, before the first packet of the new stream.
+  while (const std::optional<uint64_t> gap = transport_.TakeStreamRestart()) assembler_.Resume(*gap, pending_);
   const protocol::DecodeStatus status = transport_.exact_packets()
                                             ? protocol::DecodeExactPacket(packet.data(), packet.size(), view)
                                             : protocol::DecodePacket(packet.data(), packet.size(), view);
@@ -115,6 +117,15 @@ bool DeviceSession::Start(std::string* error) {
   // Anything still buffered belongs to the previous stream; the device restarts its index at 0.
   pending_.clear();
   assembler_.Reset();
+  return Command(PacketType::kStartRequest, request, size, sequence, error);
+}
+
+bool DeviceSession::Resume(uint64_t gap_slots, std::string* error) {
+  uint8_t request[protocol::kMaxPacketSize];
+  const uint8_t sequence = sequence_++;
+  const size_t size = protocol::EncodeStartRequest(sequence, request, sizeof request);
+  // Samples that arrive with the reply already belong to the new stream, so the gap goes in first.
+  assembler_.Resume(gap_slots, pending_);
   return Command(PacketType::kStartRequest, request, size, sequence, error);
 }
 

@@ -1,5 +1,6 @@
 #include "magav/recording/recording_format.h"
 
+#include <charconv>
 #include <cstring>
 
 #include <fmt/format.h>
@@ -173,6 +174,21 @@ bool EncodeRecord(RecordKind kind, int64_t time_ns, std::span<const uint8_t> bod
   if (!body.empty()) std::memcpy(p + kRecordHeaderSize, body.data(), body.size());
   StoreU32(p + kRecordHeaderSize + body.size(), protocol::Crc32(p, kRecordHeaderSize + body.size()));
   return true;
+}
+
+}  // namespace magav::recording
+
+namespace magav::recording {
+
+std::optional<uint64_t> ParseResumeEvent(std::string_view text) {
+  if (!text.starts_with(kResumeEventPrefix)) return std::nullopt;
+  text.remove_prefix(kResumeEventPrefix.size());
+  uint64_t gap = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), gap);
+  if (ec != std::errc{} || end == text.data() || (end != text.data() + text.size() && *end != ' ')) {
+    return std::nullopt;
+  }
+  return gap;
 }
 
 }  // namespace magav::recording

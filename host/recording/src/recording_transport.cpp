@@ -1,5 +1,7 @@
 #include "magav/recording/recording_transport.h"
 
+#include <fmt/format.h>
+
 namespace magav::recording {
 
 device::TransportStatus RecordingTransport::Receive(std::vector<uint8_t>& packet,
@@ -12,6 +14,16 @@ device::TransportStatus RecordingTransport::Receive(std::vector<uint8_t>& packet
     }
   }
   return status;
+}
+
+void RecordingTransport::RecordResume(uint64_t gap_slots, const std::string& why) {
+  if (!record_error_.empty()) return;
+  const std::string text = fmt::format("{}{} (device lost: {}; the gap is estimated from the host's clock)",
+                                       kResumeEventPrefix, gap_slots, why);
+  std::string error;
+  if (!writer_.AppendEvent(text, RecordingWriter::NowUtcNs(), &error) || !writer_.Flush(&error)) {
+    record_error_ = error;
+  }
 }
 
 RecordingHeader RecordingTransport::HeaderFor(const device::PacketTransport& device,

@@ -126,7 +126,12 @@ TransportStatus ReplayTransport::Receive(std::vector<uint8_t>& packet, std::chro
       packet.clear();
       return TransportStatus::kClosed;
     }
-    if (record->kind != RecordKind::kPacket) continue;
+    if (record->kind != RecordKind::kPacket) {
+      if (const std::optional<uint64_t> gap = ParseResumeEvent(record->text())) {
+        pending_resumes_.push_back(*gap);
+      }
+      continue;
+    }
     protocol::PacketView view{};
     const bool intact = protocol::DecodePacket(record->body.data(), record->body.size(), &view) ==
                         protocol::DecodeStatus::kOk;

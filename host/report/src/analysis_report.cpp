@@ -243,7 +243,8 @@ std::string FormatJson(const AnalysisReport& r) {
                    {"gaps", s.gaps},             {"missing", s.missing},
                    {"device_dropped", s.device_dropped}, {"link_lost", s.link_lost},
                    {"duplicates", s.duplicates}, {"invalid", s.invalid},
-                   {"missed_peaks", s.missed_peaks}};
+                   {"missed_peaks", s.missed_peaks}, {"restarts", s.restarts},
+                   {"disconnected", s.disconnected}};
   }
   return j.dump(2) + "\n";
 }
@@ -290,6 +291,10 @@ std::string FormatTable(const AnalysisReport& r) {
                        "the device, {} lost on the link), {} invalid, {} with missed peaks\n",
                        s.packets, s.bad_crc, s.bad_packets, s.gaps, s.missing, s.device_dropped, s.link_lost,
                        s.invalid, s.missed_peaks);
+    if (s.restarts != 0) {
+      out += fmt::format("  reconnected {} times; {} readings missing while the device was away (estimated from the "
+                         "host's clock)\n", s.restarts, s.disconnected);
+    }
   }
   out += r.arithmetic == "exact-integer"
              ? fmt::format("  arithmetic: exact integer sums (resolution {:g} nT)\n", r.lsb_nt)

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cerrno>
+#include <thread>
 
 #include <fcntl.h>
 #include <poll.h>
@@ -76,7 +77,39 @@ SerialTransport::~SerialTransport() {
     ::tcsetattr(fd_, TCSANOW, &saved_);
     ::ioctl(fd_, TIOCNXCL);
   }
+  if (fd_ >= 0) ::close(fd_);
+}
+
+TransportStatus SerialTransport::Reopen(std::chrono::milliseconds timeout) {
+  constexpr std::chrono::milliseconds kPoll{100};
+  if (!closed_) {
+    ::tcsetattr(fd_, TCSANOW, &saved_);
+    ::ioctl(fd_, TIOCNXCL);
+  }
   ::close(fd_);
+  fd_ = -1;
+  closed_ = true;
+  const auto deadline = Clock::now() + timeout;
+  for (;;) {
+    std::unique_ptr<SerialTransport> fresh = Open(path_, options_, &error_);
+    if (fresh) {
+      // Take over the new connection; the old framing state belongs to the lost one.
+      fd_ = fresh->fd_;
+      saved_ = fresh->saved_;
+      fresh->fd_ = -1;
+      fresh->closed_ = true;  // its destructor must not touch the terminal we now own
+      earlier_resyncs_ += decoder_.errors();
+      decoder_.Reset();
+      rx_.clear();
+      rx_pos_ = 0;
+      sent_any_ = false;
+      closed_ = false;
+      error_.clear();
+      return TransportStatus::kOk;
+    }
+    if (Clock::now() + kPoll > deadline) return TransportStatus::kTimeout;
+    std::this_thread::sleep_for(kPoll);
+  }
 }
 
 std::string SerialTransport::description() const { return fmt::format("serial device {}", path_); }

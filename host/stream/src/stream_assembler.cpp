@@ -3,8 +3,22 @@
 namespace magav::stream {
 
 void StreamAssembler::Reset() {
+  base_ = 0;
   next_index_ = 0;
   last_dropped_total_ = 0;
+}
+
+void StreamAssembler::Resume(uint64_t gap_slots, std::vector<StreamEvent>& out) {
+  base_ += next_index_;
+  next_index_ = 0;
+  last_dropped_total_ = 0;
+  ++counters_.restarts;
+  if (gap_slots == 0) return;
+  out.push_back({StreamEvent::Kind::kGap, base_, gap_slots, {}});
+  ++counters_.gaps;
+  counters_.missing += gap_slots;
+  counters_.disconnected += gap_slots;
+  base_ += gap_slots;
 }
 
 void StreamAssembler::CountDecodeFailure(protocol::DecodeStatus status) {
@@ -37,7 +51,7 @@ void StreamAssembler::Accept(const protocol::SampleBlock& block, std::vector<Str
   const uint32_t device_drops = block.dropped_total - last_dropped_total_;
   if (first > next_index_) {
     const uint64_t missing = first - next_index_;
-    out.push_back({StreamEvent::Kind::kGap, next_index_, missing, {}});
+    out.push_back({StreamEvent::Kind::kGap, base_ + next_index_, missing, {}});
     ++counters_.gaps;
     counters_.missing += missing;
     const uint64_t by_device = device_drops < missing ? device_drops : missing;
@@ -49,7 +63,7 @@ void StreamAssembler::Accept(const protocol::SampleBlock& block, std::vector<Str
 
   for (uint32_t i = skip; i < block.sample_count; ++i) {
     const protocol::SampleRecord& record = block.samples[i];
-    out.push_back({StreamEvent::Kind::kSample, first + i, 1, record});
+    out.push_back({StreamEvent::Kind::kSample, base_ + first + i, 1, record});
     ++counters_.samples;
     if (record.status & protocol::sample_flags::kInvalid) ++counters_.invalid;
     if (record.status & protocol::sample_flags::kMissedPeak) ++counters_.missed_peaks;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <climits>
+#include <thread>
 #include <utility>
 
 #include <fmt/format.h>
@@ -112,6 +113,37 @@ TransportStatus HidTransport::Receive(std::vector<uint8_t>& packet, std::chrono:
   }
   packet.assign(report.begin(), report.begin() + std::min<ptrdiff_t>(read, static_cast<ptrdiff_t>(report.size())));
   return TransportStatus::kOk;
+}
+
+TransportStatus HidTransport::Reopen(std::chrono::milliseconds timeout) {
+  constexpr std::chrono::milliseconds kPoll{100};
+  backend_->Close();
+  gone_ = true;
+  HidOptions wanted = options_;
+  if (wanted.serial.empty()) wanted.serial = info_.serial;  // the same device, not merely the next one found
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  for (;;) {
+    std::vector<HidDeviceInfo> devices;
+    std::string enumerate_error;
+    if (!backend_->Enumerate(wanted.vendor_id, wanted.product_id, &devices, &enumerate_error)) {
+      error_ = "cannot list HID devices: " + enumerate_error;
+    } else {
+      const auto found = std::find_if(devices.begin(), devices.end(),
+                                      [&](const HidDeviceInfo& info) { return Matches(info, wanted); });
+      if (found == devices.end()) {
+        error_ = "the device has not come back";
+      } else if (!backend_->OpenPath(found->path)) {
+        error_ = fmt::format("cannot open HID device {}: {}", found->path, backend_->Error());
+      } else {
+        info_ = *found;
+        gone_ = false;
+        error_.clear();
+        return TransportStatus::kOk;
+      }
+    }
+    if (std::chrono::steady_clock::now() + kPoll > deadline) return TransportStatus::kTimeout;
+    std::this_thread::sleep_for(kPoll);
+  }
 }
 
 std::string HidTransport::description() const {

@@ -26,6 +26,9 @@ class DeviceSession {
   bool SetRate(uint16_t rate_hz, std::string* error);
   bool Start(std::string* error);   // also resets the stream: the device's index restarts at 0
   bool Stop(std::string* error);
+  // Like Start, for a device that was lost and came back (--reconnect): its new stream continues this one
+  // after a gap of gap_slots (StreamAssembler::Resume); events buffered from before the loss are kept.
+  bool Resume(uint64_t gap_slots, std::string* error);
 
   // Waits up to `timeout` for sample packets and appends their events. kTimeout is not an error: the
   // caller decides. Events buffered while waiting for replies are returned first.
@@ -39,6 +42,7 @@ class DeviceSession {
   }
   const std::string& last_error() const { return error_; }
   const PacketTransport& transport() const { return transport_; }
+  PacketTransport& transport() { return transport_; }
 
  private:
   // Sends a request and waits for its reply packet (CommandReply or IdentifyReply).

@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -34,6 +35,23 @@ class PacketTransport {
 
   // True for a recording being replayed: kClosed at its end is the normal end of the data, not a lost device.
   virtual bool finite() const { return false; }
+
+  // True if Reopen() can find this device again after it was lost (USB, HID, serial; `--reconnect`).
+  virtual bool reconnectable() const { return false; }
+
+  // After kClosed or kError: releases what is left of the connection and waits up to `timeout` for the same
+  // device (the same serial number, or the same tty path) to come back, then opens it as before.
+  // kOk: reopened. kTimeout: not back in time (last_error() says why the last attempt failed). kError: this
+  // transport cannot reconnect.
+  virtual TransportStatus Reopen(std::chrono::milliseconds timeout) {
+    (void)timeout;
+    return TransportStatus::kError;
+  }
+
+  // A recording being replayed passes the point where the recorded device was lost and its stream resumed:
+  // returns the gap (in sample slots) that the recording session inserted there, once; nullopt otherwise. The
+  // session then continues the stream after that gap (StreamAssembler::Resume), exactly as the live one did.
+  virtual std::optional<uint64_t> TakeStreamRestart() { return std::nullopt; }
 
   virtual std::string description() const = 0;
   virtual std::string last_error() const = 0;

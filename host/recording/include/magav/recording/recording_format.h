@@ -11,6 +11,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "magav/protocol/messages.h"
@@ -44,6 +45,14 @@ enum class RecordKind : uint8_t {
   kPacket = 1,  // body: one protocol packet, the bytes exactly as the transport delivered them
   kEvent = 2,   // body: one line of UTF-8 text ("gap: device disconnected", "reconnected", ...)
 };
+
+// The event that marks where a device was lost and its stream resumed (`--reconnect`): "resume gap_slots=N"
+// followed by free text. N is the gap the session inserted there; a replay continues the stream after the same
+// gap (PacketTransport::TakeStreamRestart), so it gives the same sample slots as the live run.
+inline constexpr std::string_view kResumeEventPrefix = "resume gap_slots=";
+
+// The gap of a resume event's text; nullopt if the text is not one.
+std::optional<uint64_t> ParseResumeEvent(std::string_view text);
 
 struct RecordingHeader {
   uint16_t format_version = kFormatVersion;  // set by the reader; the writer always writes kFormatVersion

@@ -28,6 +28,12 @@ class RecordingTransport final : public device::PacketTransport {
 
   uint64_t resyncs() const override { return inner_.resyncs(); }
   bool exact_packets() const override { return inner_.exact_packets(); }
+  bool reconnectable() const override { return inner_.reconnectable(); }
+  device::TransportStatus Reopen(std::chrono::milliseconds timeout) override { return inner_.Reopen(timeout); }
+
+  // Appends the resume event (kResumeEventPrefix) for a stream that goes on after `gap_slots` missing slots
+  // because the device was lost (`why`) and came back. Called before the resumed stream's first packet.
+  void RecordResume(uint64_t gap_slots, const std::string& why);
   std::string description() const override { return inner_.description(); }
   std::string last_error() const override { return inner_.last_error(); }
 

@@ -11,7 +11,8 @@
 //   other      kUnknownCommand, or kMalformed for a reply type or a wrong payload size, as docs/protocol.md
 // Receive() returns a queued reply first; then, while streaming, the recorded packets in order, except the
 // recorded IdentifyReply and CommandReply packets (the answers to the recorded session's commands, replaced by
-// the answers above); event records are skipped. Damaged packets are delivered as recorded, so the decoder
+// the answers above); event records are skipped, except resume events (a device lost and back, --reconnect),
+// which TakeStreamRestart() hands to the session. Damaged packets are delivered as recorded, so the decoder
 // counts them again. At the end of the recording Receive() returns kClosed, last_error() "end of recording"
 // (with what was wrong with the file's end, if anything). There is no pacing: a replay runs as fast as it is
 // read; kTimeout is returned at once when nothing is due.
@@ -37,6 +38,13 @@ class ReplayTransport final : public device::PacketTransport {
   device::TransportStatus Receive(std::vector<uint8_t>& packet, std::chrono::milliseconds timeout) override;
   bool exact_packets() const override;
   bool finite() const override { return true; }
+  // The gap of the next resume event passed (recording_format.h, kResumeEventPrefix), once.
+  std::optional<uint64_t> TakeStreamRestart() override {
+    if (pending_resumes_.empty()) return std::nullopt;
+    const uint64_t gap = pending_resumes_.front();
+    pending_resumes_.pop_front();
+    return gap;
+  }
   std::string description() const override;
   std::string last_error() const override { return error_; }
 
@@ -53,6 +61,7 @@ class ReplayTransport final : public device::PacketTransport {
   std::deque<std::vector<uint8_t>> replies_;
   bool streaming_ = false;
   bool at_end_ = false;
+  std::deque<uint64_t> pending_resumes_;
   uint8_t sequence_ = 0;  // the replay's own device sequence numbers, for its replies
   std::string error_;
 };

@@ -53,10 +53,15 @@ class SerialTransport final : public device::PacketTransport {
   device::TransportStatus Receive(std::vector<uint8_t>& packet, std::chrono::milliseconds timeout) override;
 
   // Frames dropped by the framing (truncated COBS blocks, frames longer than a packet).
-  uint64_t resyncs() const override { return decoder_.errors(); }
+  uint64_t resyncs() const override { return earlier_resyncs_ + decoder_.errors(); }
   bool exact_packets() const override { return true; }
   std::string description() const override;
   std::string last_error() const override { return error_; }
+
+  // After the device was lost: closes the port and tries every 100 ms, up to `timeout`, to open the same path
+  // again as Open() did (a USB serial adapter comes back under the same /dev/serial/by-id/ link). kOk / kTimeout.
+  bool reconnectable() const override { return true; }
+  device::TransportStatus Reopen(std::chrono::milliseconds timeout) override;
 
   const std::string& path() const { return path_; }
 
@@ -78,6 +83,7 @@ class SerialTransport final : public device::PacketTransport {
   size_t rx_pos_ = 0;
   bool sent_any_ = false;
   bool closed_ = false;
+  uint64_t earlier_resyncs_ = 0;  // of the connections before the last Reopen
   std::string error_;
 };
 

@@ -33,6 +33,8 @@ struct StreamCounters {
   uint64_t duplicates = 0;       // indices seen before, dropped
   uint64_t invalid = 0;          // samples the device flagged invalid (no complete excitation period)
   uint64_t missed_peaks = 0;     // samples with at least one missed peak
+  uint64_t restarts = 0;         // streams resumed after the device was lost and came back (--reconnect)
+  uint64_t disconnected = 0;     // of the missing: slots while the device was gone (an estimate, see Resume)
 };
 
 // The one rule for which samples the analysis uses (docs/protocol.md, sample status flags): a sample flagged
@@ -48,6 +50,12 @@ class StreamAssembler {
   // A new stream: the next sample expected has index 0 (the device resets its index at start).
   void Reset();
 
+  // The device was lost and came back, and its new stream restarts at index 0: that stream continues this one
+  // after a gap of `gap_slots` (estimated by the caller from the time the device was away, since the device
+  // itself cannot know). Appends the gap event (if gap_slots > 0) to `out`; the next block's index 0 is the
+  // slot right after it. The samples of both streams are never concatenated: the gap keeps them apart.
+  void Resume(uint64_t gap_slots, std::vector<StreamEvent>& out);
+
   // Appends the block's samples (and a gap first, if the index jumped) to `out`.
   void Accept(const protocol::SampleBlock& block, std::vector<StreamEvent>& out);
 
@@ -55,11 +63,12 @@ class StreamAssembler {
   void CountDecodeFailure(protocol::DecodeStatus status);
   void CountPacket() { ++counters_.packets; }
 
-  uint64_t next_index() const { return next_index_; }
+  uint64_t next_index() const { return base_ + next_index_; }
   const StreamCounters& counters() const { return counters_; }
 
  private:
-  uint64_t next_index_ = 0;
+  uint64_t base_ = 0;        // index of this stream's device index 0 (0 until a Resume)
+  uint64_t next_index_ = 0;  // next device index expected, relative to base_
   uint32_t last_dropped_total_ = 0;
   StreamCounters counters_;
 };

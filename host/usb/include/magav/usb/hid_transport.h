@@ -46,6 +46,11 @@ class HidTransport final : public device::PacketTransport {
   std::string description() const override;
   std::string last_error() const override { return error_; }
 
+  // After the device was lost: closes it and polls every 100 ms, up to `timeout`, for the HID interface with the
+  // same serial number (the one opened first, if it had none), then opens it. kOk / kTimeout.
+  bool reconnectable() const override { return true; }
+  device::TransportStatus Reopen(std::chrono::milliseconds timeout) override;
+
   const HidDeviceInfo& device_info() const { return info_; }
 
  private:

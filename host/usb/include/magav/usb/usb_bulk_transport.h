@@ -69,7 +69,8 @@ class UsbBulkTransport final : public device::PacketTransport {
   // After kClosed (for `--reconnect`): closes what is left, then waits up to `timeout` for the device with the
   // same serial number to come back, and opens it as Open() did. Packets still queued stay queued.
   // kOk: reopened. kTimeout: it did not come back (last_error() says why the last attempt failed).
-  device::TransportStatus Reopen(std::chrono::milliseconds timeout);
+  bool reconnectable() const override { return true; }
+  device::TransportStatus Reopen(std::chrono::milliseconds timeout) override;
 
   const UsbBulkCounters& counters() const { return counters_; }
   size_t transfers_in_flight() const;
