@@ -11,7 +11,7 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(MagavWarnings)
 include(MagavFreestanding)
 
-# The ARM cross build (issue 5) builds only the freestanding parts: protocol, HAL, firmware core.
+# The ARM cross build (fw-* presets) builds only the freestanding parts and the firmware images.
 option(MAGAV_FIRMWARE_ONLY "Build only the freestanding firmware-side libraries (cross builds)" OFF)
 option(MAGAV_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MAGAV_BUILD_BENCH "Build the Google Benchmark programs" OFF)
@@ -20,6 +20,19 @@ option(MAGAV_BUILD_BENCH "Build the Google Benchmark programs" OFF)
 add_subdirectory(firmware/protocol)
 add_subdirectory(hal)
 add_subdirectory(firmware/core)
+add_subdirectory(firmware/usb)
+
+# The ARM cross build (cmake/arm-none-eabi.cmake, fw-* presets): the sim model parts (for the emulated board)
+# and the MCU support, drivers and images. The host build never builds firmware/mcu,
+# drivers or apps.
+if(MAGAV_FIRMWARE_ONLY)
+  add_subdirectory(sim)
+  if(CMAKE_SYSTEM_PROCESSOR STREQUAL "arm")
+    add_subdirectory(firmware/mcu/stm32f4)
+    add_subdirectory(firmware/drivers/stm32f4)
+    add_subdirectory(firmware/apps)
+  endif()
+endif()
 
 if(NOT MAGAV_FIRMWARE_ONLY)
   find_package(fmt REQUIRED)

@@ -1,5 +1,7 @@
-// Per-sample cost of the online accumulator (adev + oadev, octave taus), the figure that decides whether
-// it keeps up with a 1 kHz stream (it has 1 ms per sample) and with files of 1e8 readings.
+// Per-sample cost of the online accumulator: Add (one call per sample) against AddSpan (blocks), 11 and 21
+// octave factors, with and without mdev (adev and oadev always). Overlapping terms are decimated above
+// OnlineAllan::kSuggestedFullOverlapLimit (4096), as `magav analyze --stream` runs it. The figure decides
+// whether it keeps up with a 1 kHz stream and with files of 1e9 readings (target: >= 20 M readings/s).
 #include <benchmark/benchmark.h>
 
 #include <cstdint>
@@ -10,19 +12,47 @@
 
 namespace {
 
-void BM_OnlineAllanAdd(benchmark::State& state) {
-  const auto max_m = static_cast<uint64_t>(state.range(0));
-  auto allan = magav::analysis::OnlineAllan::Create({1000.0, 0.001, magav::analysis::OctaveFactors(max_m), true},
-                                                    nullptr);
-  // Readings like the ribbon's: 48,000 nT in pT with ~900 nT of noise (a cheap LCG, not the benchmark's cost).
+using magav::analysis::OnlineAllan;
+
+// Readings like the ribbon's: 48,000 nT in pT with ~900 nT of noise (a cheap LCG, not the benchmark's cost).
+std::vector<int64_t> Readings(size_t count) {
+  std::vector<int64_t> readings(count);
   uint64_t x = 12345;
-  for (auto _ : state) {
+  for (int64_t& r : readings) {
     x = x * 6364136223846793005ULL + 1442695040888963407ULL;
-    allan->Add(48'000'000 + static_cast<int64_t>((x >> 44) & 0xFFFFF) - 524288);
+    r = 48'000'000 + static_cast<int64_t>((x >> 44) & 0xFFFFF) - 524288;
+  }
+  return readings;
+}
+
+OnlineAllan Make(int factors, bool modified) {
+  OnlineAllan::Config config{1000.0, 0.001, magav::analysis::OctaveFactors(uint64_t{1} << (factors - 1)), true};
+  config.modified = modified;
+  config.full_overlap_limit = OnlineAllan::kSuggestedFullOverlapLimit;
+  return *OnlineAllan::Create(config, nullptr);
+}
+
+// Args: number of octave factors, mdev (0/1).
+void BM_OnlineAllanAdd(benchmark::State& state) {
+  OnlineAllan allan = Make(static_cast<int>(state.range(0)), state.range(1) != 0);
+  const std::vector<int64_t> readings = Readings(1 << 16);
+  size_t i = 0;
+  for (auto _ : state) {
+    allan.Add(readings[i]);
+    i = (i + 1) & (readings.size() - 1);
   }
   state.SetItemsProcessed(state.iterations());
-  benchmark::DoNotOptimize(allan->Snapshot());
+  benchmark::DoNotOptimize(allan.Snapshot());
 }
-BENCHMARK(BM_OnlineAllanAdd)->Arg(1 << 10)->Arg(1 << 20);
+BENCHMARK(BM_OnlineAllanAdd)->Args({11, 0})->Args({11, 1})->Args({21, 0})->Args({21, 1});
+
+void BM_OnlineAllanAddSpan(benchmark::State& state) {
+  OnlineAllan allan = Make(static_cast<int>(state.range(0)), state.range(1) != 0);
+  const std::vector<int64_t> readings = Readings(1 << 16);
+  for (auto _ : state) allan.AddSpan(readings);
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(readings.size()));
+  benchmark::DoNotOptimize(allan.Snapshot());
+}
+BENCHMARK(BM_OnlineAllanAddSpan)->Args({11, 0})->Args({11, 1})->Args({21, 0})->Args({21, 1});
 
 }  // namespace

@@ -15,10 +15,10 @@ cd "$(dirname "$0")/.."
 preset=host-asan
 build="build/$preset"
 cmake --preset "$preset" -DMAGAV_WERROR="${MAGAV_ASAN_WERROR:-OFF}" > /dev/null
-# The decoders, framing, stream, recording and transports, the firmware and its model: what bad input and
-# unplugged devices reach. (The whole tree under ASan takes ~14 min on 2 cores; this set about half.)
+# The decoders, framing, stream, recording, readers and transports (and the reconnecting acquisition loop), the
+# firmware, its model, the USB device stack and the CPLD link: what bad input and unplugged devices reach. (The whole tree under ASan takes ~14 min on 2 cores; this set about half.)
 targets=(test_protocol test_stream test_firmware test_model test_noise test_sim test_analysis test_recording
-         test_serial test_usb)
+         test_serial test_usb test_device_run test_usb_device test_cpld test_io)
 cmake --build --preset "$preset" -j2 --target "${targets[@]}"
 
 logs="$PWD/$build/sanitizer-logs"

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Set-up of a fresh Debian 12 machine for magav: installs the Debian packages that are missing (with sudo
-# when not root), then configures and builds the host release preset (magav, tests, benchmarks).
+# when not root), then configures and builds the host release preset (magav, tests, benchmarks) and the
+# firmware images (fw-release preset, ARM cross build).
 # Safe to run again: it installs nothing that is already there and rebuilds only what changed.
 #   MAGAV_PRESET=host-debug scripts/setup.sh     another preset (see CMakePresets.json)
 #   MAGAV_WERROR=ON scripts/setup.sh             warnings are errors (CI)
@@ -18,6 +19,8 @@ packages=(
   libusb-1.0-0-dev libhidapi-dev            # the device's USB bulk and HID interfaces
   python3 python3-numpy                     # the independent numpy cross-check of magav analyze
   clang libclang-rt-14-dev                  # libFuzzer targets (scripts/run-fuzzers.sh)
+  gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib  # firmware images (fw-* presets)
+  qemu-system-arm                           # the emulated board and the qemu tests
 )
 
 missing=()
@@ -35,3 +38,7 @@ fi
 preset="${MAGAV_PRESET:-host-release}"
 cmake --preset "$preset" -DMAGAV_WERROR="${MAGAV_WERROR:-OFF}" > /dev/null
 cmake --build --preset "$preset"
+
+# The firmware images (Black Pill, QEMU) into build/fw-release, where the host's qemu tests find them.
+cmake --preset fw-release -DMAGAV_WERROR="${MAGAV_WERROR:-OFF}" > /dev/null
+cmake --build --preset fw-release

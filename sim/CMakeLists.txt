@@ -1,13 +1,15 @@
 # The simulated device.
-#   environment/, presets/, link/: freestanding (they can run on the MCU, e.g. the emulated board);
+#   environment/, presets/, link/, sensor/: freestanding (they run on the MCU too: the emulated board);
 #   device/: the host-side wrapper that runs the firmware core on the model HAL in-process.
 add_library(magav_sim_model STATIC
   environment/src/environment.cpp
-  presets/src/core_presets.cpp)
+  presets/src/core_presets.cpp
+  sensor/src/simulated_sensor.cpp)
 target_include_directories(magav_sim_model PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/environment/include
   ${CMAKE_CURRENT_SOURCE_DIR}/presets/include
-  ${CMAKE_CURRENT_SOURCE_DIR}/link/include)
+  ${CMAKE_CURRENT_SOURCE_DIR}/link/include
+  ${CMAKE_CURRENT_SOURCE_DIR}/sensor/include)
 target_link_libraries(magav_sim_model PUBLIC magav_model magav_firmware magav_protocol)
 magav_freestanding(magav_sim_model)
 magav_set_warnings(magav_sim_model)

@@ -18,7 +18,8 @@ magav_set_warnings(magav_analysis)
 #   noise_id.cmake     power-law noise identification (lag-1 autocorrelation, B1)
 #   coefficients.cmake IEEE Std 952/1554 noise coefficients
 #   spectrum.cmake     Welch power spectral density (FFTW3)
-foreach(part stability confidence noise_id coefficients spectrum)
+#   octave_suite.cmake the batch suite: cache-blocked, multi-threaded, thread-count independent
+foreach(part stability confidence noise_id coefficients spectrum octave_suite)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}.cmake)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${part}.cmake)
   endif()

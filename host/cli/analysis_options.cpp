@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "magav/analysis/octave_suite.h"
 #include "validators.h"
 
 namespace magav::cli {
@@ -29,6 +30,11 @@ void AddAnalysisOptions(CLI::App& sub, AnalysisOptionText& o) {
       ->capture_default_str();
   sub.add_option("--plot", o.plot, "Write sigma(tau) with confidence bars, slope guides, regions and Q (.svg, .png, .pdf)");
   sub.add_option("--psd-plot", o.psd_plot, "Write the PSD with its trend lines (.svg, .png, .pdf)");
+  sub.add_option("--threads", o.threads,
+                 fmt::format("Threads of the batch computation (default: the hardware's, at most {}); the results "
+                             "are the same bits for any count",
+                             analysis::kMaxDefaultSuiteThreads))
+      ->check(CLI::Range(1u, 256u));
 }
 
 std::optional<SeriesAnalysisOptions> ResolveAnalysisOptions(const AnalysisOptionText& text, std::string* error) {
@@ -55,6 +61,7 @@ std::optional<SeriesAnalysisOptions> ResolveAnalysisOptions(const AnalysisOption
   options.welch.window = *window;
   options.welch.segment_length = text.psd_segment;
   options.welch.overlap = text.psd_overlap;
+  options.threads = text.threads;
   return options;
 }
 

@@ -24,6 +24,7 @@ struct AnalysisOptionText {
   std::string format = "table";
   std::string plot;
   std::string psd_plot;
+  unsigned threads = 0;  // 0: analysis::DefaultSuiteThreads()
 };
 
 void AddAnalysisOptions(CLI::App& sub, AnalysisOptionText& options);

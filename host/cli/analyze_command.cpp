@@ -6,7 +6,6 @@
 #include "analysis_options.h"
 #include "commands.h"
 #include "figures.h"
-#include "magav/io/text_series_reader.h"
 #include "magav/report/analysis_report.h"
 #include "series_analysis.h"
 
@@ -16,6 +15,8 @@ namespace {
 struct AnalyzeOptions {
   std::string file;
   AnalysisOptionText analysis;
+  std::string input_format = "auto";
+  bool stream = false;
 };
 
 int RunAnalyze(const AnalyzeOptions& options) {
@@ -24,10 +25,17 @@ int RunAnalyze(const AnalyzeOptions& options) {
   const auto resolved = ResolveAnalysisOptions(options.analysis, &error);
   if (!resolved) return Fail(error);
   auto analysis = *resolved;
-  const auto series = ReadSeries(options.file, options.analysis.rate_hz, &analysis.rate_hz, &error);
-  if (!series) return Fail(error);
+  const auto input_format = ResolveInputFormat(options.input_format, &error);
+  if (!input_format) return Fail(error);
   const std::string source = options.file == "-" ? "<stdin>" : options.file;
-  const auto result = AnalyzeSeries(*series, source, analysis, &error);
+  std::optional<report::AnalysisReport> result;
+  if (options.stream) {
+    result = AnalyzeStream(options.file, *input_format, options.analysis.rate_hz, source, analysis, &error);
+  } else {
+    const auto series = ReadSeries(options.file, options.analysis.rate_hz, &analysis.rate_hz, &error, *input_format);
+    if (!series) return Fail(error);
+    result = AnalyzeSeries(*series, source, analysis, &error);
+  }
   if (!result) return Fail(error);
   // Figures first: a figure that cannot be written is an error before anything is printed.
   if (!options.analysis.plot.empty() && !WriteAllanPlot({&*result}, options.analysis.plot, &error)) return Fail(error);
@@ -48,9 +56,13 @@ void AddAnalyzeCommand(CLI::App& app, int* exit_code) {
   CLI::App* sub = app.add_subcommand("analyze", "Stability statistics, confidence intervals, noise types, Q, "
                                                 "coefficients and PSD of a recorded series");
   sub->add_option("file", options->file,
-                  "Text file, one reading per line ('#' comments; 'nan' or a blank line = missing); '-' = stdin")
+                  "Text file, one reading per line ('#' comments; 'nan' or a blank line = missing), raw .f64/.f32/.i32 "
+                  "(little-endian; NaN = missing) or a magav recording; '-' = stdin (text)")
       ->required();
   AddAnalysisOptions(*sub, options->analysis);
+  AddInputFormatOption(*sub, options->input_format);
+  sub->add_flag("--stream", options->stream,
+                "Bounded memory: read in chunks into the exact online accumulator (adev, oadev, mdev, tdev; no PSD)");
   sub->callback([options, exit_code] { *exit_code = RunAnalyze(*options); });
 }
 

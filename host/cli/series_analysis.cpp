@@ -10,9 +10,9 @@
 #include "magav/analysis/batch_allan.h"
 #include "magav/analysis/confidence.h"
 #include "magav/analysis/noise_identification.h"
+#include "magav/analysis/octave_suite.h"
+#include "magav/analysis/suite_noise_id.h"
 #include "magav/analysis/online_allan.h"
-#include "magav/recording/recording_export.h"
-#include "magav/recording/recording_reader.h"
 
 namespace magav::cli {
 namespace {
@@ -39,7 +39,13 @@ void SetInterval(report::PointUncertainty& u, const std::string& statistic, cons
   // beyond that is given the nearest the estimator covers (the interval is then for that noise).
   const bool hadamard = statistic == "hdev" || statistic == "ohdev";
   const int alpha = std::clamp(*u.alpha, hadamard ? -4 : -2, 2);
-  u.edf = analysis::EdfFor(statistic, alpha, p.m, n_phase_points);
+  if (p.stride > 1 && statistic == "oadev") {
+    // Terms every stride-th start over the phase: exactly oadev of the phase decimated by the stride.
+    u.edf = analysis::EdfFor(statistic, alpha, p.m / p.stride, (n_phase_points - 1) / p.stride + 1);
+  } else {
+    u.edf = analysis::EdfFor(statistic, alpha, p.m, n_phase_points);
+    if (p.stride > 1) u.edf = std::min(u.edf, static_cast<double>(p.n));  // never more than the terms summed
+  }
   if (std::isfinite(u.edf) && u.edf > 0) {
     const analysis::ConfidenceInterval ci = analysis::ChiSquaredInterval(p.dev, u.edf, confidence);
     u.ci_lo = ci.lo;
@@ -48,10 +54,10 @@ void SetInterval(report::PointUncertainty& u, const std::string& statistic, cons
 }
 
 // The exact accumulator for adev and oadev of fixed-point frequency data.
-bool ExactAllan(const io::TextSeries& series, double rate_hz, const std::vector<uint64_t>& factors,
+bool ExactAllan(const io::Series& series, double rate_hz, const std::vector<uint64_t>& factors,
                 report::AnalysisReport& report, std::vector<analysis::AllanPoint>* adev,
                 std::vector<analysis::AllanPoint>* oadev, std::string* error) {
-  const double lsb = std::pow(10.0, -series.decimals);
+  const double lsb = series.scale;
   auto allan = analysis::OnlineAllan::Create({rate_hz, lsb, factors, true}, error);
   if (!allan) return false;
   for (const int64_t count : series.counts) {
@@ -71,18 +77,6 @@ bool ExactAllan(const io::TextSeries& series, double rate_hz, const std::vector<
 }
 
 }  // namespace
-
-std::optional<io::TextSeries> ReadSeries(const std::string& path, std::optional<double> given_rate, double* rate_hz,
-                                         std::string* error) {
-  *rate_hz = given_rate.value_or(1000.0);
-  if (path != "-" && recording::IsRecordingFile(path)) {
-    recording::RecordingReader reader;
-    if (!reader.Open(path, error)) return std::nullopt;
-    if (!given_rate) *rate_hz = reader.header().rate_hz;
-    return recording::ReadRecordingAsSeries(path, error);
-  }
-  return io::ReadTextSeries(path, error);
-}
 
 std::optional<std::vector<Statistic>> ParseStatistics(const std::string& text, std::string* error) {
   std::vector<Statistic> stats;
@@ -122,12 +116,15 @@ void AddSlopeBasedUncertainty(report::AnalysisReport& report, uint64_t n_phase_p
   }
 }
 
-std::optional<report::AnalysisReport> AnalyzeSeries(const io::TextSeries& series, const std::string& source,
+std::optional<report::AnalysisReport> AnalyzeSeries(const io::Series& series, const std::string& source,
                                                     const SeriesAnalysisOptions& options, std::string* error) {
   const double rate_hz = options.rate_hz;
-  // Phase data of N+1 points are N frequency readings.
-  const std::vector<double> y =
-      options.phase_input ? analysis::FrequencyFromPhase(series.values, rate_hz) : series.values;
+  // Phase data of N+1 points are N frequency readings; frequency data are viewed, not copied.
+  std::vector<double> from_phase;
+  if (options.phase_input) from_phase = analysis::FrequencyFromPhase(series.values, rate_hz);
+  const std::span<const double> y = options.phase_input ? std::span<const double>(from_phase)
+                                                        : std::span<const double>(series.values);
+  const unsigned threads = options.threads == 0 ? analysis::DefaultSuiteThreads() : options.threads;
   uint64_t present = 0;
   for (const double v : y) present += std::isfinite(v) ? 1u : 0u;
   const uint64_t n = y.size();
@@ -150,19 +147,36 @@ std::optional<report::AnalysisReport> AnalyzeSeries(const io::TextSeries& series
   report.arithmetic = "double";
 
   std::vector<analysis::AllanPoint> exact_adev, exact_oadev;
-  const bool exact = series.fixed_point && !options.phase_input && options.taus.kind != TauSelection::Kind::kAll &&
+  const bool exact = series.fixed_point() && !options.phase_input && options.taus.kind != TauSelection::Kind::kAll &&
                      factors->back() <= analysis::OnlineAllan::kMaxOverlappingFactor;
   if (exact && !ExactAllan(series, rate_hz, *factors, report, &exact_adev, &exact_oadev, error)) return std::nullopt;
 
   const std::span<const double> data(y);
+  // Every statistic at every factor in one cache-blocked, multi-threaded suite (octave_suite.h);
+  // adev and oadev of fixed-point data come from the exact accumulator above instead.
+  analysis::SuiteRequest request;
+  request.values = data;
+  request.rate_hz = rate_hz;
+  request.factors = *factors;
+  request.threads = threads;
+  for (const Statistic stat : options.stats) {
+    if (!(exact && (stat == Statistic::kAdev || stat == Statistic::kOadev))) request.stats.push_back(stat);
+  }
+  std::optional<analysis::SuiteResult> suite;
+  if (!request.stats.empty()) {
+    suite = analysis::ComputeSuite(request, error);
+    if (!suite) return std::nullopt;
+  }
   for (const Statistic stat : options.stats) {
     std::vector<analysis::AllanPoint> points;
     if (exact && stat == Statistic::kAdev) {
       points = exact_adev;
     } else if (exact && stat == Statistic::kOadev) {
       points = exact_oadev;
-    } else if (auto series_points = analysis::ComputeSeries(stat, data, rate_hz, *factors)) {
-      points = std::move(series_points->points);  // the phase is prepared once for every m
+    } else {
+      for (analysis::StatisticSeries& computed : suite->series) {
+        if (computed.stat == stat) points = std::move(computed.points);
+      }
     }
     report.Add(analysis::Name(stat), std::move(points));
   }
@@ -174,12 +188,17 @@ std::optional<report::AnalysisReport> AnalyzeSeries(const io::TextSeries& series
   }
   report::DeriveNoise(report);
 
-  // Noise exponent per m from the data (lag-1 autocorrelation, B1 for few points), once per m and family.
-  std::map<std::pair<uint64_t, int>, std::optional<analysis::AlphaEstimate>> alphas;
+  // Noise exponent per m from the data (lag-1 autocorrelation, B1 for few points), once per m and family, on
+  // the suite's threads (suite_noise_id.h: the same results as IdentifyAlpha, for any thread count).
+  std::vector<analysis::AlphaKey> wanted_alphas;
+  for (size_t k = 0; k < report.stats.size(); ++k) {
+    for (const analysis::AllanPoint& p : report.stats[k].points) {
+      wanted_alphas.emplace_back(p.m, IsHadamard(options.stats[k]) ? 3 : 2);
+    }
+  }
+  const auto alphas = analysis::IdentifyAlphas(data, wanted_alphas, threads);
   const auto alpha_for = [&](uint64_t m, int dmax) -> const std::optional<analysis::AlphaEstimate>& {
-    auto it = alphas.find({m, dmax});
-    if (it == alphas.end()) it = alphas.emplace(std::make_pair(m, dmax), analysis::IdentifyAlpha(data, m, dmax)).first;
-    return it->second;
+    return alphas.at({m, dmax});
   };
   const uint64_t n_phase_points = n + 1;
   AddSlopeBasedUncertainty(report, n_phase_points);  // the fallback where the data are too few for either method

@@ -12,8 +12,9 @@
 
 #include "magav/analysis/spectrum.h"
 #include "magav/analysis/stability.h"
-#include "magav/io/text_series_reader.h"
+#include "magav/io/series.h"
 #include "magav/report/analysis_report.h"
+#include "series_input.h"
 #include "tau_selection.h"
 
 namespace magav::cli {
@@ -26,20 +27,16 @@ struct SeriesAnalysisOptions {
   double confidence = 0.683;
   bool psd = true;
   analysis::WelchOptions welch;
+  unsigned threads = 0;  // the batch suite's threads; 0 = analysis::DefaultSuiteThreads()
 };
 
-std::optional<report::AnalysisReport> AnalyzeSeries(const io::TextSeries& series, const std::string& source,
+std::optional<report::AnalysisReport> AnalyzeSeries(const io::Series& series, const std::string& source,
                                                     const SeriesAnalysisOptions& options, std::string* error);
 
 // Confidence intervals for points whose noise exponent comes from the local slope of sigma (the online path,
 // which keeps no data for the autocorrelation method): white -> 0, flicker -> -1, random walk -> -2,
 // white phase -> +2, ramp -> -2 (the nearest the estimators' edf covers).
 void AddSlopeBasedUncertainty(report::AnalysisReport& report, uint64_t n_phase_points);
-
-// Reads a text file or a native recording (detected by its magic). *rate_hz = the given rate, else the
-// recording's own, else 1000 Hz.
-std::optional<io::TextSeries> ReadSeries(const std::string& path, std::optional<double> given_rate, double* rate_hz,
-                                         std::string* error);
 
 // "adev,oadev,mdev" -> statistics; "all" -> every one. nullopt + *error for an unknown name.
 std::optional<std::vector<analysis::Statistic>> ParseStatistics(const std::string& text, std::string* error);

@@ -9,5 +9,6 @@ magav_add_gtest(test_analysis
     noise_parameter_test.cpp
     relative_error_test.cpp
     config_test.cpp
+    online_mdev_stride_test.cpp
   LIBS magav_analysis
   LABELS analysis)

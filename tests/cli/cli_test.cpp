@@ -340,6 +340,13 @@ TEST_F(CliTest, BadSuiteOptions) {
 
 namespace {
 
+// Shell words that wait until the recording FILE holds about a second of readings (20 KB: ~200 packets at
+// 1 kHz), so that a test pulls the plug mid-stream however slowly a loaded machine started magav; at most 30 s.
+std::string WaitForRecording(const std::string& file) {
+  return "for i in $(seq 300); do [ $(stat -c %s " + file + " 2>/dev/null || echo 0) -gt 20000 ] && break; "
+         "sleep 0.1; done; ";
+}
+
 // Starts `magav sim --serial-pty ...` as a separate process; returns its pid and the pty path (first line).
 struct PtyDevice {
   pid_t pid = -1;
@@ -411,7 +418,8 @@ TEST_F(CliTest, KilledDeviceLeavesAValidAnalyzableRecording) {
   // Kill the device process (SIGKILL, like pulling the cable) while live is recording it.
   const std::string command = "cd '" + dir_.string() + "' && ('" MAGAV_BINARY "' live --device serial:" +
                               device.path + " --record k.mgv --quiet --format json > k.json 2> k.err & pid=$!; " +
-                              "sleep 1.5; kill -9 " + std::to_string(device.pid) + "; wait $pid; echo $? > k.rc)";
+                              WaitForRecording("k.mgv") + "kill -9 " + std::to_string(device.pid) +
+                              "; wait $pid; echo $? > k.rc)";
   ASSERT_EQ(std::system(command.c_str()), 0);
   EXPECT_EQ(Slurp(dir_ / "k.rc"), "1\n");  // the stream broke off: an error, after the report
   const std::string err = Slurp(dir_ / "k.err");
@@ -452,7 +460,7 @@ TEST_F(CliTest, RecordWithReconnectResumesWhenTheDeviceComesBack) {
                               port.string() + " --duration 4 --reconnect --reconnect-timeout 20 --out r.mgv --quiet" +
                               " > r.out 2> r.err; echo $? > r.rc) > /dev/null 2>&1 &";
   ASSERT_EQ(std::system(command.c_str()), 0);
-  ::usleep(1500000);
+  ASSERT_EQ(std::system(("cd '" + dir_.string() + "' && " + WaitForRecording("r.mgv")).c_str()), 0);
   ::kill(first.pid, SIGKILL);
   ::usleep(500000);
   const PtyDevice second = StartPtyDevice(dir_, "--core ribbon --seed 8 --realtime");

@@ -7,128 +7,254 @@
 #include <utility>
 #include <vector>
 
+#include "noise_identification_steps.h"
+
+// Nothing here copies the series: the detrended and differenced series of the lag-1 method and
+// the phase of R(n) are regenerated on the fly, with exactly the operations that storing them
+// would take, so the results are those of the plain (copying) formulation bit for bit.
+
 namespace magav::analysis {
 namespace {
 
-// [begin, end) of the longest run of finite values (the earliest on a tie); empty if none.
-std::span<const double> LongestFiniteRun(std::span<const double> data) {
-  std::size_t best_begin = 0;
-  std::size_t best_length = 0;
-  std::size_t begin = 0;
-  for (std::size_t i = 0; i <= data.size(); ++i) {
-    if (i == data.size() || !std::isfinite(data[i])) {
-      if (i - begin > best_length) {
-        best_begin = begin;
-        best_length = i - begin;
+// Values are read a chunk at a time (the loops over a chunk vectorise).
+constexpr std::size_t kChunk = 512;
+
+// The series the lag-1 method works on: the block averages of `run` at m (m = 1: run itself),
+// made a chunk at a time, as detail::BlockAverages makes them, where they are not stored.
+struct AveragedSeries {
+  std::span<const double> run;
+  std::size_t m = 1;
+
+  std::size_t size() const { return run.size() / m; }
+  // The values begin .. begin + count - 1: in run for m = 1, else made into scratch.
+  const double* Read(std::size_t begin, std::size_t count, double* scratch) const {
+    if (m == 1) return run.data() + begin;
+    detail::BlockAverages(run.subspan(begin * m, count * m), m, std::span<double>(scratch, count));
+    return scratch;
+  }
+};
+
+// The least-squares polynomial of the given degree (1 or 2) in the index, fitted here and
+// subtracted by operator[]. The abscissa is mapped to [-1, 1] so that the 3x3 normal equations
+// stay well conditioned for any length. A series of degree + 1 points or fewer is left as it is.
+class Detrended {
+ public:
+  // *data_rms: the rms of z itself, summed in the same pass.
+  Detrended(AveragedSeries z, int degree, double* data_rms) : z_(z), degree_(degree) {
+    const std::size_t n = z.size();
+    double squares = 0.0;
+    if (n <= static_cast<std::size_t>(degree)) {
+      double scratch[kChunk];
+      const double* values = z.Read(0, n, scratch);
+      for (std::size_t i = 0; i < n; ++i) squares += values[i] * values[i];
+      *data_rms = n == 0 ? 0.0 : std::sqrt(squares / static_cast<double>(n));
+      return;
+    }
+    half_ = 0.5 * static_cast<double>(n - 1);
+    const int terms = degree + 1;
+    // Normal equations G c = h with G[j][k] = sum t^(j+k), h[j] = sum t^j z.
+    double g[3][3] = {};
+    double h[3] = {};
+    if (degree >= 2) {
+      SumNormalEquations<3>(g, h, &squares);
+    } else {
+      SumNormalEquations<2>(g, h, &squares);
+    }
+    *data_rms = std::sqrt(squares / static_cast<double>(n));
+    // Gaussian elimination with partial pivoting (at most 3 unknowns).
+    double c[3] = {};
+    for (int col = 0; col < terms; ++col) {
+      int pivot = col;
+      for (int r = col + 1; r < terms; ++r) {
+        if (std::fabs(g[r][col]) > std::fabs(g[pivot][col])) pivot = r;
       }
-      begin = i + 1;
+      if (g[pivot][col] == 0.0) return;  // cannot happen for n > degree distinct abscissae
+      if (pivot != col) {
+        for (int k = 0; k < terms; ++k) std::swap(g[col][k], g[pivot][k]);
+        std::swap(h[col], h[pivot]);
+      }
+      for (int r = col + 1; r < terms; ++r) {
+        const double factor = g[r][col] / g[col][col];
+        for (int k = col; k < terms; ++k) g[r][k] -= factor * g[col][k];
+        h[r] -= factor * h[col];
+      }
+    }
+    for (int row = terms - 1; row >= 0; --row) {
+      double s = h[row];
+      for (int k = row + 1; k < terms; ++k) s -= g[row][k] * c[k];
+      c[row] = s / g[row][row];
+    }
+    for (int k = 0; k < 3; ++k) c_[k] = c[k];
+    fitted_ = true;
+  }
+
+  std::size_t size() const { return z_.size(); }
+
+  // The sums of the normal equations and of z^2 over the series, with the number of terms fixed
+  // at compile time so that every sum stays in a register.
+  template <std::size_t kTerms>
+  void SumNormalEquations(double (&g_out)[3][3], double (&h_out)[3], double* squares_out) const {
+    double g[kTerms][kTerms] = {};
+    double h[kTerms] = {};
+    double squares = 0.0;
+    const std::size_t n = z_.size();
+    double scratch[kChunk];
+    for (std::size_t begin = 0; begin < n; begin += kChunk) {
+      const std::size_t count = std::min(kChunk, n - begin);
+      const double* values = z_.Read(begin, count, scratch);
+      for (std::size_t k = 0; k < count; ++k) {
+        const double t = Abscissa(begin + k);
+        const double v = values[k];
+        squares += v * v;
+        // powers = {1, t, t^2}, spelled out: an array here is packed into vectors through memory.
+        const double t2 = t * t;
+        h[0] += 1.0 * v;
+        h[1] += t * v;
+        g[0][0] += 1.0 * 1.0;
+        g[0][1] += 1.0 * t;
+        g[1][0] += t * 1.0;
+        g[1][1] += t * t;
+        if constexpr (kTerms == 3) {
+          h[2] += t2 * v;
+          g[0][2] += 1.0 * t2;
+          g[1][2] += t * t2;
+          g[2][0] += t2 * 1.0;
+          g[2][1] += t2 * t;
+          g[2][2] += t2 * t2;
+        }
+      }
+    }
+    for (std::size_t j = 0; j < kTerms; ++j) {
+      h_out[j] = h[j];
+      for (std::size_t k = 0; k < kTerms; ++k) g_out[j][k] = g[j][k];
+    }
+    *squares_out = squares;
+  }
+
+  // out[k] = the detrended value at begin + k, k < count (plain loops: they vectorise).
+  void Fill(std::size_t begin, std::size_t count, double* out) const {
+    const double* z = z_.Read(begin, count, out);
+    if (!fitted_) {
+      if (z != out) std::copy(z, z + count, out);
+    } else if (degree_ >= 2) {
+      for (std::size_t k = 0; k < count; ++k) {
+        const double t = Abscissa(begin + k);
+        out[k] = z[k] - (c_[0] + c_[1] * t + c_[2] * t * t);
+      }
+    } else {
+      for (std::size_t k = 0; k < count; ++k) {
+        const double t = Abscissa(begin + k);
+        out[k] = z[k] - (c_[0] + c_[1] * t + 0.0);
+      }
     }
   }
-  return data.subspan(best_begin, best_length);
+
+ private:
+  double Abscissa(std::size_t i) const { return (static_cast<double>(i) - half_) / half_; }
+
+  AveragedSeries z_;
+  int degree_ = 1;
+  double half_ = 0.0;
+  double c_[3] = {};
+  bool fitted_ = false;
+};
+
+// Calls visit(v) for the d-th differences of `base` in order (size - d values), each the value that
+// differencing in place d times (z[i] = z[i + 1] - z[i]) would leave: a running table holds the
+// newest value of every order 0 .. d. The base values are made a chunk at a time.
+template <typename Visit>
+Visit ForEachDifference(const Detrended& base, std::size_t d, std::vector<double>& latest,
+                        Visit visit) {
+  const std::size_t n = base.size();
+  if (n <= d) return visit;
+  double chunk[kChunk];
+  latest.assign(d + 1, 0.0);
+  for (std::size_t begin = 0; begin < n; begin += kChunk) {
+    const std::size_t count = std::min(kChunk, n - begin);
+    base.Fill(begin, count, chunk);
+    if (d == 0) {
+      for (std::size_t u = 0; u < count; ++u) visit(chunk[u]);
+      continue;
+    }
+    for (std::size_t u = 0; u < count; ++u) {
+      const std::size_t j = begin + u;
+      double incoming = chunk[u];  // the value of order k at j - k
+      for (std::size_t k = 0;; ++k) {
+        const double previous = latest[k];  // order k at j - k - 1
+        latest[k] = incoming;
+        if (k == d || j <= k) break;
+        incoming = incoming - previous;
+      }
+      if (j >= d) visit(latest[d]);
+    }
+  }
+  return visit;
 }
 
-// Removes the least-squares polynomial of the given degree (1 or 2) in the index. The abscissa is
-// mapped to [-1, 1] so that the 3x3 normal equations stay well conditioned for any length.
-void RemovePolynomial(std::vector<double>& z, int degree) {
-  const std::size_t n = z.size();
-  if (n <= static_cast<std::size_t>(degree)) return;
-  const int terms = degree + 1;
-  const double half = 0.5 * static_cast<double>(n - 1);
-  auto abscissa = [&](std::size_t i) { return (static_cast<double>(i) - half) / half; };
-  // Normal equations G c = h with G[j][k] = sum t^(j+k), h[j] = sum t^j z.
-  double g[3][3] = {};
-  double h[3] = {};
-  for (std::size_t i = 0; i < n; ++i) {
-    const double t = abscissa(i);
-    const double powers[3] = {1.0, t, t * t};
-    for (int j = 0; j < terms; ++j) {
-      h[j] += powers[j] * z[i];
-      for (int k = 0; k < terms; ++k) g[j][k] += powers[j] * powers[k];
-    }
+// The visitors of the lag-1 method (by value, so that their sums live in registers).
+struct PowerSums {
+  double squares = 0.0;
+  double total = 0.0;
+  void operator()(double v) {
+    squares += v * v;
+    total += v;
   }
-  // Gaussian elimination with partial pivoting (at most 3 unknowns).
-  double c[3] = {};
-  for (int col = 0; col < terms; ++col) {
-    int pivot = col;
-    for (int r = col + 1; r < terms; ++r) {
-      if (std::fabs(g[r][col]) > std::fabs(g[pivot][col])) pivot = r;
-    }
-    if (g[pivot][col] == 0.0) return;  // cannot happen for n > degree distinct abscissae
-    if (pivot != col) {
-      for (int k = 0; k < terms; ++k) std::swap(g[col][k], g[pivot][k]);
-      std::swap(h[col], h[pivot]);
-    }
-    for (int r = col + 1; r < terms; ++r) {
-      const double factor = g[r][col] / g[col][col];
-      for (int k = col; k < terms; ++k) g[r][k] -= factor * g[col][k];
-      h[r] -= factor * h[col];
-    }
-  }
-  for (int row = terms - 1; row >= 0; --row) {
-    double s = h[row];
-    for (int k = row + 1; k < terms; ++k) s -= g[row][k] * c[k];
-    c[row] = s / g[row][row];
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    const double t = abscissa(i);
-    z[i] -= c[0] + c[1] * t + (degree >= 2 ? c[2] * t * t : 0.0);
-  }
-}
+};
 
-// Lag-1 autocorrelation about the mean; nullopt for fewer than 2 points or zero variance.
-std::optional<double> Lag1Autocorrelation(const std::vector<double>& z) {
-  const std::size_t n = z.size();
-  if (n < 2) return std::nullopt;
+struct LagSums {
   double mean = 0.0;
-  for (double v : z) mean += v;
-  mean /= static_cast<double>(n);
   double denominator = 0.0;
   double numerator = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double a = z[i] - mean;
+  double before = 0.0;  // the previous value minus the mean
+  bool first = true;
+  void operator()(double v) {
+    const double a = v - mean;
     denominator += a * a;
-    if (i + 1 < n) numerator += a * (z[i + 1] - mean);
+    if (!first) numerator += before * a;
+    before = a;
+    first = false;
   }
-  if (!(denominator > 0.0)) return std::nullopt;
-  return numerator / denominator;
-}
+};
 
 int ClampAlpha(double raw) {
   const double rounded = std::round(raw);
   return static_cast<int>(std::clamp(rounded, -4.0, 2.0));
 }
 
-double RootMeanSquare(const std::vector<double>& z) {
-  double sum = 0.0;
-  for (double v : z) sum += v * v;
-  return z.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(z.size()));
-}
-
 // Riley & Greenhall on an averaged / decimated series: detrend, then difference while needed.
 // A series whose residual is at the rounding level of the data (constant, exactly linear) has no
 // noise to identify: nullopt.
-std::optional<AlphaEstimate> Lag1Method(std::vector<double> z, int degree, int dmax,
+std::optional<AlphaEstimate> Lag1Method(AveragedSeries series, int degree, int dmax,
                                         double phase_offset) {
-  const double data_scale = RootMeanSquare(z);
-  RemovePolynomial(z, degree);
-  int d = 0;
+  double data_scale = 0.0;
+  const Detrended z(series, degree, &data_scale);
+  std::vector<double> latest;
+  std::size_t d = 0;
   double delta = 0.0;
   while (true) {  // bounded: at most dmax + 1 passes
-    if (!(RootMeanSquare(z) > 1e-10 * data_scale)) return std::nullopt;
-    const std::optional<double> r1 = Lag1Autocorrelation(z);
-    if (!r1) return std::nullopt;
+    const std::size_t count = z.size() > d ? z.size() - d : 0;
+    // The rms and the mean of the d-th differences in one pass.
+    const PowerSums sums = ForEachDifference(z, d, latest, PowerSums{});
+    const double rms = count == 0 ? 0.0 : std::sqrt(sums.squares / static_cast<double>(count));
+    if (!(rms > 1e-10 * data_scale)) return std::nullopt;
+    // Lag-1 autocorrelation about the mean; none for fewer than 2 points or zero variance.
+    if (count < 2) return std::nullopt;
+    const LagSums lag =
+        ForEachDifference(z, d, latest, LagSums{sums.total / static_cast<double>(count)});
+    const double denominator = lag.denominator;
+    const double numerator = lag.numerator;
+    if (!(denominator > 0.0)) return std::nullopt;
+    const double r1 = numerator / denominator;
     // r1 > -1 for any real series (|r1| < 1 by Cauchy-Schwarz); guard the division anyway.
-    delta = *r1 / std::max(1.0 + *r1, 1e-300);
-    if (delta < 0.25 || d >= dmax) break;
-    for (std::size_t i = 0; i + 1 < z.size(); ++i) z[i] = z[i + 1] - z[i];
-    z.pop_back();
+    delta = r1 / std::max(1.0 + r1, 1e-300);
+    if (delta < 0.25 || d >= static_cast<std::size_t>(dmax)) break;
     ++d;
   }
   AlphaEstimate estimate;
-  estimate.raw = -2.0 * (delta + d) + phase_offset;
+  estimate.raw = -2.0 * (delta + static_cast<double>(d)) + phase_offset;
   estimate.alpha = ClampAlpha(estimate.raw);
   estimate.method = AlphaMethod::kLag1Autocorrelation;
-  estimate.differences = d;
+  estimate.differences = static_cast<int>(d);
   return estimate;
 }
 
@@ -175,7 +301,7 @@ int WhiteOrFlickerPhase(std::optional<double> mod_ratio, uint64_t m) {
   return *mod_ratio < std::sqrt(flicker / n) ? 2 : 1;
 }
 
-std::optional<AlphaEstimate> B1Method(const std::vector<double>& averages,
+std::optional<AlphaEstimate> B1Method(std::span<const double> averages,
                                       std::optional<double> mod_ratio, uint64_t m) {
   const std::size_t n = averages.size();
   if (n < kMinB1Points) return std::nullopt;
@@ -230,53 +356,195 @@ std::optional<AlphaEstimate> B1Method(const std::vector<double>& averages,
   return estimate;
 }
 
+
+// The phase of a frequency run, x[0] = 0, x[p + 1] = x[p] + (run[p] - mean), read at positions that
+// never decrease: each cursor is its own running sum, so every reader sees the same values.
+class PhaseCursor {
+ public:
+  PhaseCursor(std::span<const double> run, double mean) : run_(run), mean_(mean) {}
+  double At(std::size_t p) {
+    for (; position_ < p; ++position_) x_ = x_ + (run_[position_] - mean_);
+    return x_;
+  }
+
+ private:
+  std::span<const double> run_;
+  double mean_;
+  std::size_t position_ = 0;
+  double x_ = 0.0;
+};
+
+// ModToAllanRatio of the phase of a frequency run, without storing the phase.
+std::optional<double> ModToAllanRatioOfRun(std::span<const double> run, double mean, std::size_t m) {
+  const std::size_t points = run.size() + 1;
+  if (m == 0 || points < 3 * m + 1) return std::nullopt;
+  const std::size_t terms = points - 2 * m;  // second differences d_i, i = 0 .. terms-1
+  // Two cursors at i, i + m, i + 2m: one for d_i, one for d_{i+m-1} (the window's leading term).
+  PhaseCursor at[3] = {{run, mean}, {run, mean}, {run, mean}};
+  PhaseCursor ahead[3] = {{run, mean}, {run, mean}, {run, mean}};
+  const auto second_difference = [&](PhaseCursor* x, std::size_t i) {
+    return x[2].At(i + 2 * m) - 2.0 * x[1].At(i + m) + x[0].At(i);
+  };
+  double allan_sum = 0.0;
+  double window = 0.0;  // sum of d_j over j = i .. i+m-1
+  double mod_sum = 0.0;
+  for (std::size_t i = 0; i < m; ++i) window += second_difference(ahead, i);
+  double previous = 0.0;  // d_{i-1}
+  for (std::size_t i = 0; i < terms; ++i) {
+    const double d = second_difference(at, i);
+    allan_sum += d * d;
+    if (i + m <= terms) {
+      if (i > 0) window += second_difference(ahead, i + m - 1) - previous;
+      mod_sum += window * window;
+    }
+    previous = d;
+  }
+  const double allan = allan_sum / static_cast<double>(terms);
+  const double mod = mod_sum / (static_cast<double>(m) * static_cast<double>(m) *
+                                static_cast<double>(terms - m + 1));
+  if (!(allan > 0.0)) return std::nullopt;
+  return mod / allan;
+}
+
 }  // namespace
 
-std::optional<AlphaEstimate> IdentifyAlpha(std::span<const double> y, uint64_t m, int dmax) {
-  if (m == 0 || dmax < 0) return std::nullopt;
-  const std::span<const double> run = LongestFiniteRun(y);
-  const std::size_t block = static_cast<std::size_t>(m);
-  const std::size_t blocks = run.size() / block;
-  std::vector<double> averages(blocks);
+namespace detail {
+
+std::span<const double> LongestFiniteRun(std::span<const double> data) {
+  std::size_t best_begin = 0;
+  std::size_t best_length = 0;
+  std::size_t begin = 0;
+  for (std::size_t i = 0; i <= data.size(); ++i) {
+    if (i == data.size() || !std::isfinite(data[i])) {
+      if (i - begin > best_length) {
+        best_begin = begin;
+        best_length = i - begin;
+      }
+      begin = i + 1;
+    }
+  }
+  return data.subspan(best_begin, best_length);
+}
+
+double RunMean(std::span<const double> run) {
+  double mean = 0.0;
+  for (const double v : run) mean += v;
+  return mean / static_cast<double>(run.size());
+}
+
+namespace {
+
+// BlockAverages for a small block length known at compile time: one block after the other, each
+// a short fixed chain, so that the chains of successive blocks overlap in time.
+template <std::size_t kBlock>
+void SmallBlockAverages(const double* run, std::size_t blocks, double* averages) {
   for (std::size_t b = 0; b < blocks; ++b) {
     double sum = 0.0;
-    for (std::size_t i = 0; i < block; ++i) sum += run[b * block + i];
-    averages[b] = sum / static_cast<double>(block);
+    for (std::size_t i = 0; i < kBlock; ++i) sum += run[b * kBlock + i];
+    averages[b] = sum / static_cast<double>(kBlock);
   }
+}
+
+}  // namespace
+
+void BlockAverages(std::span<const double> run, uint64_t m, std::span<double> averages) {
+  switch (m) {
+    case 2: return SmallBlockAverages<2>(run.data(), averages.size(), averages.data());
+    case 4: return SmallBlockAverages<4>(run.data(), averages.size(), averages.data());
+    case 8: return SmallBlockAverages<8>(run.data(), averages.size(), averages.data());
+    default: break;
+  }
+  // Each average is a sum in slot order; four blocks at a time, so that the four chains of
+  // additions overlap in time (named sums, not an array: the compiler keeps them in registers).
+  const std::size_t blocks = averages.size();
+  const std::size_t block = static_cast<std::size_t>(m);
+  const double divisor = static_cast<double>(block);
+  std::size_t b = 0;
+  for (; b + 4 <= blocks; b += 4) {
+    const double* first = run.data() + b * block;
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    for (std::size_t i = 0; i < block; ++i) {
+      s0 += first[i];
+      s1 += first[block + i];
+      s2 += first[2 * block + i];
+      s3 += first[3 * block + i];
+    }
+    averages[b] = s0 / divisor;
+    averages[b + 1] = s1 / divisor;
+    averages[b + 2] = s2 / divisor;
+    averages[b + 3] = s3 / divisor;
+  }
+  for (; b < blocks; ++b) {
+    double sum = 0.0;
+    for (std::size_t i = 0; i < block; ++i) sum += run[b * block + i];
+    averages[b] = sum / divisor;
+  }
+}
+
+std::optional<AlphaEstimate> IdentifyFromAverages(std::span<const double> run,
+                                                  std::span<const double> averages, uint64_t m,
+                                                  int dmax, double run_mean) {
+  if (m == 0 || dmax < 0) return std::nullopt;
+  const std::size_t block = static_cast<std::size_t>(m);
+  const bool stored = block == 1 || !averages.empty();
+  const std::size_t blocks = stored ? averages.size() : run.size() / block;
   std::optional<AlphaEstimate> estimate;
   if (blocks >= kMinLag1Points) {
-    estimate = Lag1Method(averages, 1, dmax, 0.0);
+    estimate = Lag1Method(stored ? AveragedSeries{averages, 1} : AveragedSeries{run, block}, 1,
+                          dmax, 0.0);
   } else if (blocks >= kMinB1Points) {
-    // R(n) needs the full-rate phase of the run: x[0] = 0, x[i+1] = x[i] + (y[i] - mean).
-    double mean = 0.0;
-    for (double v : run) mean += v;
-    mean /= static_cast<double>(run.size());
-    std::vector<double> phase(run.size() + 1, 0.0);
-    for (std::size_t i = 0; i < run.size(); ++i) phase[i + 1] = phase[i] + (run[i] - mean);
-    estimate = B1Method(averages, ModToAllanRatio(phase, block), m);
+    std::vector<double> made;
+    if (!stored) {
+      made.resize(blocks);
+      BlockAverages(run, m, made);
+    }
+    estimate = B1Method(stored ? averages : std::span<const double>(made),
+                        ModToAllanRatioOfRun(run, run_mean, block), m);
   }
   if (estimate) estimate->averaged_points = blocks;
   return estimate;
 }
 
+}  // namespace detail
+
+std::optional<AlphaEstimate> IdentifyAlpha(std::span<const double> y, uint64_t m, int dmax) {
+  if (m == 0 || dmax < 0) return std::nullopt;
+  const std::span<const double> run = detail::LongestFiniteRun(y);
+  const std::size_t blocks = run.size() / static_cast<std::size_t>(m);
+  if (blocks < kMinB1Points) return std::nullopt;
+  // The average of a block of one is the reading itself (up to the sign of a zero, which no sum or
+  // square below sees).
+  std::vector<double> averages;
+  if (m > 1) {
+    averages.resize(blocks);
+    detail::BlockAverages(run, m, averages);
+  }
+  const double mean = blocks < kMinLag1Points ? detail::RunMean(run) : 0.0;
+  return detail::IdentifyFromAverages(run, m > 1 ? std::span<const double>(averages) : run, m,
+                                      dmax, mean);
+}
+
 std::optional<AlphaEstimate> IdentifyAlphaPhase(std::span<const double> x, uint64_t m, int dmax) {
   if (m == 0 || dmax < 0) return std::nullopt;
-  const std::span<const double> run = LongestFiniteRun(x);
+  const std::span<const double> run = detail::LongestFiniteRun(x);
   const std::size_t step = static_cast<std::size_t>(m);
   std::vector<double> decimated;
-  decimated.reserve(run.size() / step + 1);
-  for (std::size_t i = 0; i < run.size(); i += step) decimated.push_back(run[i]);
+  if (step > 1) {
+    decimated.reserve(run.size() / step + 1);
+    for (std::size_t i = 0; i < run.size(); i += step) decimated.push_back(run[i]);
+  }
+  const std::span<const double> points = step > 1 ? std::span<const double>(decimated) : run;
   std::optional<AlphaEstimate> estimate;
-  if (decimated.size() >= kMinLag1Points) {
-    estimate = Lag1Method(decimated, 2, dmax, 2.0);
-  } else if (decimated.size() >= 2) {
-    std::vector<double> frequencies(decimated.size() - 1);
-    for (std::size_t i = 0; i + 1 < decimated.size(); ++i) {
-      frequencies[i] = (decimated[i + 1] - decimated[i]) / static_cast<double>(m);
+  if (points.size() >= kMinLag1Points) {
+    estimate = Lag1Method({points, 1}, 2, dmax, 2.0);
+  } else if (points.size() >= 2) {
+    std::vector<double> frequencies(points.size() - 1);
+    for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+      frequencies[i] = (points[i + 1] - points[i]) / static_cast<double>(m);
     }
     estimate = B1Method(frequencies, ModToAllanRatio(run, step), m);
   }
-  if (estimate) estimate->averaged_points = decimated.size();
+  if (estimate) estimate->averaged_points = points.size();
   return estimate;
 }
 

@@ -1,10 +1,15 @@
 #include "magav/analysis/online_allan.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <initializer_list>
 #include <utility>
 
 namespace magav::analysis {
 namespace {
+
+__extension__ typedef __int128 Int128;
 
 bool SetError(std::string* error, const char* message) {
   if (error != nullptr) *error = message;
@@ -21,6 +26,9 @@ bool Validate(const OnlineAllan::Config& config, std::string* error) {
   if (config.factors.empty()) {
     return SetError(error, "OnlineAllan: no averaging factors given");
   }
+  if (config.full_overlap_limit == 0) {
+    return SetError(error, "OnlineAllan: full_overlap_limit must be >= 1");
+  }
   uint64_t previous = 0;
   for (const uint64_t m : config.factors) {
     if (m == 0) return SetError(error, "OnlineAllan: averaging factor 0 (factors must be >= 1)");
@@ -29,19 +37,20 @@ bool Validate(const OnlineAllan::Config& config, std::string* error) {
     }
     previous = m;
   }
-  if (config.overlapping && previous > OnlineAllan::kMaxOverlappingFactor) {
+  if ((config.overlapping || config.modified) && previous > OnlineAllan::kMaxOverlappingFactor) {
     return SetError(error,
-                    "OnlineAllan: averaging factor too large for overlapping (ring buffer of 2m+1 "
-                    "samples); use overlapping = false or a smaller factor");
+                    "OnlineAllan: averaging factor too large for overlapping or modified statistics; use "
+                    "overlapping = modified = false or a smaller factor");
   }
   return true;
 }
 
-// sqrt(sum / (2 m^2 n)) * lsb, converted only here from the exact integer sum.
-double Deviation(Uint128 sum, uint64_t m, uint64_t n, double lsb) {
+// sqrt(sum / (2 m^power n)) * lsb, converted only here from the exact integer sum.
+double Deviation(Uint128 sum, uint64_t m, int power, uint64_t n, double lsb) {
   const long double md = static_cast<long double>(m);
-  const long double variance =
-      static_cast<long double>(sum) / (2.0L * md * md * static_cast<long double>(n));
+  long double scale = 2.0L * static_cast<long double>(n);
+  for (int i = 0; i < power; ++i) scale *= md;
+  const long double variance = static_cast<long double>(sum) / scale;
   return static_cast<double>(std::sqrt(variance) * static_cast<long double>(lsb));
 }
 
@@ -51,6 +60,136 @@ uint64_t RunDifferences(uint64_t run, uint64_t m) {
   return clusters > 0 ? clusters - 1 : 0;
 }
 
+uint64_t PowerOfTwoAtLeast(uint64_t n) {
+  uint64_t p = 1;
+  while (p < n) p <<= 1;
+  return p;
+}
+
+// The smallest divisor s of m with m / s <= limit (m > limit >= 1).
+uint64_t DecimationStride(uint64_t m, uint64_t limit) {
+  const uint64_t least = (m + limit - 1) / limit;
+  uint64_t best = m;
+  for (uint64_t d = 1; d * d <= m; ++d) {
+    if (m % d != 0) continue;
+    if (d >= least && d < best) best = d;
+    if (m / d >= least && m / d < best) best = m / d;
+  }
+  return best;
+}
+
+// |d| of a difference computed modulo 2^64, valid when the true value is within int64.
+inline uint64_t Magnitude(uint64_t d) {
+  const auto s = static_cast<int64_t>(d);
+  return s < 0 ? uint64_t{0} - d : d;
+}
+
+// Adds mag^2 when valid (branch-free: an invalid term adds 0 and is not counted).
+template <typename Sum>
+inline void AddSquare(Sum& s, uint64_t mag, bool valid) {
+  mag = valid ? mag : 0;
+  const Uint128 square = static_cast<Uint128>(mag) * mag;
+  s.carries += __builtin_add_overflow(s.sum, square, &s.sum) ? 1u : 0u;
+  s.terms += valid ? 1u : 0u;
+}
+
+// A decimated difference, exact modulo 2^128: summed if |d| < 2^64, else the point is flagged.
+template <typename Sum>
+inline void AddExactSquare(Sum& s, Uint128 d) {
+  const auto sd = static_cast<Int128>(d);
+  const Uint128 mag = sd < 0 ? Uint128{0} - d : d;
+  if ((mag >> 64) != 0) {
+    s.overflow = true;
+    return;
+  }
+  AddSquare(s, static_cast<uint64_t>(mag), true);
+}
+
+// The sums of one contiguous stretch of full-rate terms. Squares are split into 32-bit halves summed in 64
+// bits (exact for up to 2^32 terms), so that the loops vectorise; `wide` says a magnitude needed more than 32
+// bits (the stretch is then summed again in 128 bits).
+struct StretchSums {
+  uint64_t low = 0, high = 0, terms = 0, largest = 0, overflow = 0, wide = 0;
+};
+
+inline uint64_t MaskedMagnitude(uint64_t d, bool valid) {
+  const uint64_t sign = static_cast<uint64_t>(static_cast<int64_t>(d) >> 63);
+  return ((d ^ sign) - sign) & (uint64_t{0} - static_cast<uint64_t>(valid));
+}
+
+inline void AddHalves(StretchSums& s, uint64_t mag) {
+  s.wide |= mag >> 32;
+  const uint64_t low = mag & 0xFFFFFFFFu;
+  const uint64_t square = low * low;
+  s.low += square & 0xFFFFFFFFu;
+  s.high += square >> 32;
+}
+
+// oadev terms d = (a - b) - (b - c) for a = P[T], b = P[T-m], c = P[T-2m], valid when run >= need (every term
+// when run is null: a stretch without gaps, cut to its valid part); an int64 overflow of the difference of the
+// window sums is flagged.
+// (The default -O2 cost model vectorises only loops without a remainder: these kernels ask for more.)
+#define MAGAV_VECTORISE __attribute__((optimize("tree-vectorize", "vect-cost-model=dynamic")))
+
+template <bool kMasked>
+MAGAV_VECTORISE __attribute__((always_inline)) inline void DifferenceBody(const uint64_t* a, const uint64_t* b, const uint64_t* c,
+                                                          const uint64_t* run, uint64_t n, uint64_t need,
+                                                          StretchSums* out) {
+  StretchSums s = *out;
+  for (uint64_t i = 0; i < n; ++i) {
+    const uint64_t recent = a[i] - b[i], older = b[i] - c[i], d = recent - older;
+    const bool valid = !kMasked || run[i] >= need;
+    s.overflow |= (((recent ^ older) & (recent ^ d)) >> 63) & static_cast<uint64_t>(valid);
+    const uint64_t mag = MaskedMagnitude(d, valid);
+    s.largest = mag > s.largest ? mag : s.largest;
+    AddHalves(s, mag);
+    s.terms += static_cast<uint64_t>(valid);
+  }
+  *out = s;
+}
+
+// mdev terms v = q0 - 3 q1 + 3 q2 - q3 (Q[U], Q[U-m], Q[U-2m], Q[U-3m]), valid when run + 1 >= need.
+template <bool kMasked>
+MAGAV_VECTORISE __attribute__((always_inline)) inline void ModifiedBody(const uint64_t* q0, const uint64_t* q1, const uint64_t* q2,
+                                                        const uint64_t* q3, const uint64_t* run, uint64_t n,
+                                                        uint64_t need, StretchSums* out) {
+  StretchSums s = *out;
+  for (uint64_t i = 0; i < n; ++i) {
+    const uint64_t v = q0[i] - 3 * q1[i] + 3 * q2[i] - q3[i];
+    const bool valid = !kMasked || run[i] + 1 >= need;
+    AddHalves(s, MaskedMagnitude(v, valid));
+    s.terms += static_cast<uint64_t>(valid);
+  }
+  *out = s;
+}
+
+// One clone per instruction set (chosen at load time); the loops above vectorise in each.
+MAGAV_VECTORISE __attribute__((target_clones("avx512f", "avx2", "default"))) void DifferenceStretch(
+    const uint64_t* a, const uint64_t* b, const uint64_t* c, const uint64_t* run, uint64_t n, uint64_t need,
+    StretchSums* out) {
+  if (run != nullptr) {
+    DifferenceBody<true>(a, b, c, run, n, need, out);
+  } else {
+    DifferenceBody<false>(a, b, c, run, n, need, out);
+  }
+}
+
+MAGAV_VECTORISE __attribute__((target_clones("avx512f", "avx2", "default"))) void ModifiedStretch(
+    const uint64_t* q0, const uint64_t* q1, const uint64_t* q2, const uint64_t* q3, const uint64_t* run, uint64_t n,
+    uint64_t need, StretchSums* out) {
+  if (run != nullptr) {
+    ModifiedBody<true>(q0, q1, q2, q3, run, n, need, out);
+  } else {
+    ModifiedBody<false>(q0, q1, q2, q3, run, n, need, out);
+  }
+}
+
+constexpr std::array<int64_t, 2048> kMissingBlock = [] {
+  std::array<int64_t, 2048> block{};
+  block.fill(OnlineAllan::kMissingSample);
+  return block;
+}();
+
 }  // namespace
 
 std::optional<OnlineAllan> OnlineAllan::Create(Config config, std::string* error) {
@@ -59,105 +198,250 @@ std::optional<OnlineAllan> OnlineAllan::Create(Config config, std::string* error
 }
 
 OnlineAllan::OnlineAllan(Config config) : config_(std::move(config)) {
-  adev_.resize(config_.factors.size());
-  for (std::size_t i = 0; i < adev_.size(); ++i) adev_[i].m = config_.factors[i];
-  if (config_.overlapping) {
-    oadev_.resize(config_.factors.size());
-    for (std::size_t i = 0; i < oadev_.size(); ++i) oadev_[i].m = config_.factors[i];
-    // 2m + 1 > 2m: slot t - 2m is still in the ring when slot t is written.
-    ring_.assign(static_cast<std::size_t>(2 * config_.factors.back() + 1), 0);
+  static_assert(kMissingBlock.size() == kBlock);
+  const bool needs_overlap = config_.overlapping || config_.modified;
+  uint64_t full_rate_max = 0;
+  factors_.resize(config_.factors.size());
+  for (std::size_t i = 0; i < factors_.size(); ++i) {
+    Factor& f = factors_[i];
+    f.m = config_.factors[i];
+    // adev alone needs the phase only at multiples of m: long factors need no ring of m entries.
+    const uint64_t limit = needs_overlap ? config_.full_overlap_limit : kSuggestedFullOverlapLimit;
+    if (f.m <= limit) {
+      full_rate_max = f.m;
+      continue;
+    }
+    f.stride = needs_overlap ? DecimationStride(f.m, limit) : f.m;
+    const uint64_t size = PowerOfTwoAtLeast(3 * (f.m / f.stride) + 1);
+    f.phase.assign(static_cast<std::size_t>(size), 0);
+    if (config_.modified) f.phase_sum.assign(static_cast<std::size_t>(size), 0);
+    f.mask = size - 1;
+    any_decimated_ = true;
   }
+  // The oldest entry read is 3m back from the newest of a block; the block's entries are written first.
+  const uint64_t ring = PowerOfTwoAtLeast((config_.modified ? 3 : 2) * full_rate_max + kBlock + 2);
+  ring_phase_.assign(static_cast<std::size_t>(ring), 0);
+  if (config_.modified) ring_phase_sum_.assign(static_cast<std::size_t>(ring), 0);
+  ring_mask_ = ring - 1;
+  block_run_.resize(kBlock);
+  decimated_modified_ = any_decimated_ && config_.modified;
+  if (decimated_modified_) block_phase_sum_.resize(kBlock);
+  block_closed_runs_.reserve(kBlock);
 }
 
-void OnlineAllan::Add(int64_t sample) {
-  if (!have_offset_) {
-    have_offset_ = true;
-    offset_ = sample;
-  }
-  int64_t value = 0;
-  if (__builtin_sub_overflow(sample, offset_, &value)) {
-    offset_overflow_ = true;  // unrepresentable: every statistic is now suspect
-    value = 0;
-  }
-  ++samples_;
+void OnlineAllan::Add(int64_t sample) { Process<false>(std::span<const int64_t>(&sample, 1)); }
 
-  for (AdevState& s : adev_) {
-    if (__builtin_add_overflow(s.cluster_sum, value, &s.cluster_sum)) s.squares.MarkOverflow();
-    if (++s.filled < s.m) continue;
-    // Cluster complete: difference with the previous one if both are whole.
-    if (s.cluster_valid && s.previous_valid) {
-      int64_t diff = 0;
-      if (__builtin_sub_overflow(s.cluster_sum, s.previous_sum, &diff)) {
-        s.squares.MarkOverflow();
-      } else {
-        s.squares.Add(diff);
-      }
-    }
-    s.previous_sum = s.cluster_sum;
-    s.previous_valid = s.cluster_valid;
-    s.cluster_sum = 0;
-    s.cluster_valid = true;
-    s.filled = 0;
+void OnlineAllan::AddSpan(std::span<const int64_t> samples) {
+  while (!samples.empty()) {
+    const std::size_t n = std::min<std::size_t>(samples.size(), kBlock);
+    Process<true>(samples.first(n));
+    samples = samples.subspan(n);
   }
-
-  ++run_;
-  if (config_.overlapping) AddOverlapping(value);
-  ++slots_;
-}
-
-void OnlineAllan::AddOverlapping(int64_t value) {
-  // run_ already counts this sample; the run covers slots slots_ - run_ + 1 .. slots_.
-  const uint64_t size = ring_.size();
-  for (OadevState& s : oadev_) {
-    bool overflow = __builtin_add_overflow(s.recent_sum, value, &s.recent_sum);
-    if (run_ > s.m) {  // slot t - m belongs to the run: it moves from the recent to the older sum
-      const int64_t leaving = ring_[static_cast<std::size_t>((slots_ - s.m) % size)];
-      overflow |= __builtin_sub_overflow(s.recent_sum, leaving, &s.recent_sum);
-      overflow |= __builtin_add_overflow(s.older_sum, leaving, &s.older_sum);
-    }
-    if (run_ > 2 * s.m) {  // slot t - 2m belongs to the run: it leaves the older sum
-      const int64_t leaving = ring_[static_cast<std::size_t>((slots_ - 2 * s.m) % size)];
-      overflow |= __builtin_sub_overflow(s.older_sum, leaving, &s.older_sum);
-    }
-    if (overflow) s.squares.MarkOverflow();
-    if (run_ >= 2 * s.m) {  // all 2m slots t-2m+1 .. t present
-      int64_t diff = 0;
-      if (__builtin_sub_overflow(s.recent_sum, s.older_sum, &diff)) {
-        s.squares.MarkOverflow();
-      } else {
-        s.squares.Add(diff);
-      }
-    }
-  }
-  ring_[static_cast<std::size_t>(slots_ % size)] = value;
 }
 
 void OnlineAllan::AddMissing(uint64_t count) {
-  if (count == 0) return;
-  missing_ += count;
-  slots_ += count;
+  if (count > 2 * kBlock) {
+    // Inside a long gap nothing is summed and P stays constant: jump over all but its last two slots (those
+    // write the ring entries that the first terms after the gap read).
+    const uint64_t skipped = count - 2;
+    if (run_ > 0) CloseRun(run_);
+    run_ = 0;
+    phase_sum_ += static_cast<Uint128>(skipped) * phase_;
+    slots_ += skipped;
+    missing_ += skipped;
+    count = 2;
+  }
+  while (count > 0) {
+    const uint64_t n = std::min<uint64_t>(count, kBlock);
+    Process<true>(std::span<const int64_t>(kMissingBlock.data(), static_cast<std::size_t>(n)));
+    count -= n;
+  }
+}
 
-  for (AdevState& s : adev_) {
-    const uint64_t room = s.m - s.filled;
-    if (count < room) {  // the gap ends inside the current cluster
-      s.filled += count;
-      s.cluster_valid = false;
-      continue;
+void OnlineAllan::CloseRun(uint64_t run) {
+  for (Factor& f : factors_) f.closed_run_differences += RunDifferences(run, f.m);
+}
+
+template <bool kMarkers>
+void OnlineAllan::Process(std::span<const int64_t> block) {
+  const uint64_t first_slot = slots_;
+  const uint64_t count = block.size();
+  // Pass 1: the phase P, its prefix sum Q and the run length at every slot of the block.
+  block_closed_runs_.clear();
+  block_run_before_ = run_;
+  Uint128 p = phase_, q = phase_sum_;
+  uint64_t run = run_;
+  uint64_t magnitude = max_magnitude_;
+  uint64_t present = 0;
+  for (uint64_t i = 0; i < count; ++i) {
+    const int64_t x = block[static_cast<std::size_t>(i)];
+    int64_t value = 0;
+    if (kMarkers && x == kMissingSample) {
+      if (run > 0) block_closed_runs_.push_back(run);
+      run = 0;
+    } else {
+      if (!have_offset_) [[unlikely]] {
+        have_offset_ = true;
+        offset_ = x;
+      }
+      if (__builtin_sub_overflow(x, offset_, &value)) [[unlikely]] {
+        offset_overflow_ = true;  // unrepresentable: every statistic is now suspect
+        value = 0;
+      }
+      const uint64_t v = static_cast<uint64_t>(value);
+      const uint64_t mag = value < 0 ? uint64_t{0} - v : v;
+      magnitude = mag > magnitude ? mag : magnitude;
+      ++run;
+      ++present;
     }
-    // The current cluster completes invalid, so do all clusters fully inside the gap.
-    s.previous_valid = false;
-    s.filled = (count - room) % s.m;
-    s.cluster_sum = 0;
-    s.cluster_valid = s.filled == 0;  // a cluster that starts after the gap is still whole
+    p += static_cast<Uint128>(static_cast<Int128>(value));
+    q += p;
+    const uint64_t slot = first_slot + i;
+    ring_phase_[static_cast<std::size_t>((slot + 1) & ring_mask_)] = static_cast<uint64_t>(p);
+    if (config_.modified) ring_phase_sum_[static_cast<std::size_t>((slot + 2) & ring_mask_)] = static_cast<uint64_t>(q);
+    if (decimated_modified_) block_phase_sum_[static_cast<std::size_t>(i)] = q;
+    block_run_[static_cast<std::size_t>(i)] = run;
   }
+  phase_ = p;
+  phase_sum_ = q;
+  run_ = run;
+  block_gap_free_ = present == count;
+  max_magnitude_ = magnitude;
+  samples_ += present;
+  missing_ += count - present;
+  slots_ += count;
+  for (const uint64_t closed : block_closed_runs_) CloseRun(closed);
 
-  for (OadevState& s : oadev_) {
-    s.closed_run_differences += RunDifferences(run_, s.m);
-    // Windows never reach back across a gap, so the sums restart from empty.
-    s.recent_sum = 0;
-    s.older_sum = 0;
+  // Pass 2: the terms of every factor whose newest slot lies in the block.
+  for (Factor& f : factors_) {
+    if (f.stride == 1) {
+      ProcessFullRate(f, first_slot, count);
+    } else {
+      ProcessDecimated(f, first_slot, count);
+    }
   }
-  run_ = 0;
+}
+
+void OnlineAllan::ProcessFullRate(Factor& f, uint64_t first_slot, uint64_t count) {
+  const uint64_t m = f.m;
+  const uint64_t mask = ring_mask_;
+  const uint64_t size = mask + 1;
+  const uint64_t* phase = ring_phase_.data();
+  const uint64_t* run = block_run_.data();
+  const auto P = [&](uint64_t k) { return phase[k & mask]; };
+  // Adds a stretch's sums, or sums it again exactly in 128 bits if a magnitude was wider than 32 bits.
+  const auto merge = [](SquareSum& sum, const StretchSums& s, const auto& exact) {
+    if (s.wide != 0) {
+      exact();
+      return;
+    }
+    const Uint128 part = (static_cast<Uint128>(s.high) << 32) + s.low;
+    sum.carries += __builtin_add_overflow(sum.sum, part, &sum.sum) ? 1u : 0u;
+    sum.terms += s.terms;
+  };
+  // Calls body(i, n) over stretches [i, i + n) of the block in which none of the ring positions
+  // (first + i - offset) wraps around, so that every stream is contiguous. In a block without gaps the terms
+  // before the first valid one (run >= need) are skipped and the rest need no mask (valid_from).
+  const auto stretches = [&](uint64_t first, std::initializer_list<uint64_t> offsets, uint64_t begin,
+                             const auto& body) {
+    for (uint64_t i = begin; i < count;) {
+      uint64_t n = count - i;
+      for (const uint64_t o : offsets) n = std::min(n, size - ((first + i - o) & mask));
+      body(i, n);
+      i += n;
+    }
+  };
+  // The term whose newest slot is t = first_slot + i ends at phase index T = t + 1.
+  if (config_.overlapping || config_.modified) {  // mdev's bound needs the largest term as well
+    const uint64_t first = first_slot + 1;
+    stretches(first, {0, m, 2 * m}, block_gap_free_ ? ValidFrom(2 * m, count) : 0, [&](uint64_t i, uint64_t n) {
+      StretchSums s;
+      DifferenceStretch(&phase[(first + i) & mask], &phase[(first + i - m) & mask],
+                        &phase[(first + i - 2 * m) & mask], block_gap_free_ ? nullptr : run + i, n, 2 * m, &s);
+      f.oadev.overflow |= s.overflow != 0;
+      f.largest_difference = std::max(f.largest_difference, s.largest);
+      merge(f.oadev, s, [&] {
+        for (uint64_t k = i; k < i + n; ++k) {
+          const uint64_t T = first + k;
+          const uint64_t d = (P(T) - P(T - m)) - (P(T - m) - P(T - 2 * m));
+          AddSquare(f.oadev, MaskedMagnitude(d, run[k] >= 2 * m), run[k] >= 2 * m);
+        }
+      });
+    });
+  }
+  {  // adev: the same terms at T = multiples of m only
+    const uint64_t first_end = first_slot + 1;
+    uint64_t T = (first_end + m - 1) / m * m;
+    for (; T <= first_slot + count; T += m) {
+      const auto recent = static_cast<int64_t>(P(T) - P(T - m));
+      const auto older = static_cast<int64_t>(P(T - m) - P(T - 2 * m));
+      int64_t d = 0;
+      const bool overflow = __builtin_sub_overflow(recent, older, &d);
+      const bool valid = run[T - first_end] >= 2 * m;
+      f.adev.overflow |= overflow && valid;
+      AddSquare(f.adev, Magnitude(static_cast<uint64_t>(d)), valid);
+    }
+  }
+  if (config_.modified) {
+    // v_j = Q[j+3m] - 3Q[j+2m] + 3Q[j+m] - Q[j]; its newest slot is j + 3m - 2, so U = j + 3m = t + 2.
+    const uint64_t* sum = ring_phase_sum_.data();
+    const auto Q = [&](uint64_t k) { return sum[k & mask]; };
+    const uint64_t first = first_slot + 2;
+    stretches(first, {0, m, 2 * m, 3 * m}, block_gap_free_ ? ValidFrom(3 * m - 1, count) : 0,
+              [&](uint64_t i, uint64_t n) {
+      StretchSums s;
+      ModifiedStretch(&sum[(first + i) & mask], &sum[(first + i - m) & mask], &sum[(first + i - 2 * m) & mask],
+                      &sum[(first + i - 3 * m) & mask], block_gap_free_ ? nullptr : run + i, n, 3 * m, &s);
+      merge(f.mdev, s, [&] {
+        for (uint64_t k = i; k < i + n; ++k) {
+          const uint64_t U = first + k;
+          const uint64_t v = Q(U) - 3 * Q(U - m) + 3 * Q(U - 2 * m) - Q(U - 3 * m);
+          AddSquare(f.mdev, MaskedMagnitude(v, run[k] + 1 >= 3 * m), run[k] + 1 >= 3 * m);
+        }
+      });
+    });
+  }
+}
+
+void OnlineAllan::ProcessDecimated(Factor& f, uint64_t first_slot, uint64_t count) {
+  const uint64_t m = f.m;
+  const uint64_t s = f.stride;
+  const uint64_t ms = m / s;
+  // Phase indices T = t + 1 in the block that are multiples of s.
+  const uint64_t first_end = first_slot + 1;
+  for (uint64_t T = (first_end + s - 1) / s * s; T <= first_slot + count; T += s) {
+    const uint64_t i = T - first_end;
+    const uint64_t k = T / s;
+    // The low 64 bits of P[T], from the full-rate ring the block was just written to: as at the full rate, the
+    // window sums are exact while m max|y| < 2^63 (checked in Snapshot) and their difference is checked here.
+    f.phase[static_cast<std::size_t>(k & f.mask)] = ring_phase_[static_cast<std::size_t>(T & ring_mask_)];
+    if (block_run_[static_cast<std::size_t>(i)] < 2 * m) continue;
+    const auto at = [&](uint64_t j) { return f.phase[static_cast<std::size_t>(j & f.mask)]; };
+    const auto recent = static_cast<int64_t>(at(k) - at(k - ms));
+    const auto older = static_cast<int64_t>(at(k - ms) - at(k - 2 * ms));
+    int64_t d = 0;
+    const bool overflow = __builtin_sub_overflow(recent, older, &d);
+    const uint64_t mag = Magnitude(static_cast<uint64_t>(d));
+    if (config_.overlapping) {
+      f.oadev.overflow |= overflow;
+      AddSquare(f.oadev, mag, true);
+    }
+    if (T % m == 0) {
+      f.adev.overflow |= overflow;
+      AddSquare(f.adev, mag, true);
+    }
+  }
+  if (!config_.modified) return;
+  // Phase-sum indices U = t + 2 in the block that are multiples of s.
+  const uint64_t first_sum = first_slot + 2;
+  for (uint64_t U = (first_sum + s - 1) / s * s; U <= first_slot + 1 + count; U += s) {
+    const uint64_t i = U - first_sum;
+    const uint64_t k = U / s;
+    f.phase_sum[static_cast<std::size_t>(k & f.mask)] = block_phase_sum_[static_cast<std::size_t>(i)];
+    if (block_run_[static_cast<std::size_t>(i)] + 1 < 3 * m) continue;
+    const auto at = [&](uint64_t j) { return f.phase_sum[static_cast<std::size_t>(j & f.mask)]; };
+    AddExactSquare(f.mdev, at(k) - 3 * at(k - ms) + 3 * at(k - 2 * ms) - at(k - 3 * ms));
+  }
 }
 
 AllanSnapshot OnlineAllan::Snapshot() const {
@@ -165,23 +449,43 @@ AllanSnapshot OnlineAllan::Snapshot() const {
   snapshot.samples = samples_;
   snapshot.missing = missing_;
   snapshot.overflow = offset_overflow_;
-
-  for (const AdevState& s : adev_) {
-    if (s.squares.overflow()) snapshot.overflow = true;
-    const uint64_t n = s.squares.terms();
-    if (offset_overflow_ || s.squares.overflow() || n < 2) continue;
-    snapshot.adev.push_back(AllanPoint{s.m, static_cast<double>(s.m) / config_.rate_hz,
-                                       Deviation(s.squares.sum(), s.m, n, config_.lsb), n,
-                                       RelativeErrorPct(n)});
+  const auto magnitude = static_cast<Uint128>(max_magnitude_);
+  constexpr Uint128 kInt64Limit = Uint128{1} << 63;
+  // Full-rate sums are taken modulo 2^64: exact while their bound stays below 2^63. adev, oadev: the window
+  // sums, |P[i+m] - P[i]| <= m max|y| (their difference is checked term by term). mdev: its term is a sum of m
+  // such differences, so when those are exact, |term| <= m max|difference|.
+  const auto point = [&](const Factor& f, const SquareSum& sum, Uint128 bound, int power, uint64_t stride,
+                         uint64_t cluster_differences, std::vector<AllanPoint>& out) {
+    const bool modular = power == 2 || f.stride == 1;  // decimated mdev is exact in 128 bits instead
+    const bool overflow =
+        sum.terms > 0 && (sum.overflow || sum.carries > 0 || (modular && bound >= kInt64Limit));
+    if (overflow) snapshot.overflow = true;
+    if (offset_overflow_ || overflow || sum.terms < 2) return;
+    const uint64_t k_minus_1 = stride == 1 ? cluster_differences : std::min(sum.terms, cluster_differences);
+    out.push_back(AllanPoint{f.m, static_cast<double>(f.m) / config_.rate_hz,
+                             Deviation(sum.sum, f.m, power, sum.terms, config_.lsb), sum.terms,
+                             RelativeErrorPct(k_minus_1), stride});
+  };
+  for (const Factor& f : factors_) {
+    const Uint128 bound = static_cast<Uint128>(f.m) * magnitude;
+    point(f, f.adev, bound, 2, 1, f.adev.terms, snapshot.adev);
   }
-  for (const OadevState& s : oadev_) {
-    if (s.squares.overflow()) snapshot.overflow = true;
-    const uint64_t n = s.squares.terms();
-    if (offset_overflow_ || s.squares.overflow() || n < 2) continue;
-    const uint64_t cluster_differences = s.closed_run_differences + RunDifferences(run_, s.m);
-    snapshot.oadev.push_back(AllanPoint{s.m, static_cast<double>(s.m) / config_.rate_hz,
-                                        Deviation(s.squares.sum(), s.m, n, config_.lsb), n,
-                                        RelativeErrorPct(cluster_differences)});
+  if (config_.overlapping) {
+    for (const Factor& f : factors_) {
+      const Uint128 bound = static_cast<Uint128>(f.m) * magnitude;
+      point(f, f.oadev, bound, 2, f.stride, f.closed_run_differences + RunDifferences(run_, f.m), snapshot.oadev);
+    }
+  }
+  if (config_.modified) {
+    const uint64_t clusters_all = slots_;
+    for (const Factor& f : factors_) {
+      const Uint128 difference_bound =
+          f.oadev.overflow ? kInt64Limit : static_cast<Uint128>(f.m) * magnitude;
+      const Uint128 bound = difference_bound >= kInt64Limit ? difference_bound
+                                                            : static_cast<Uint128>(f.m) * f.largest_difference;
+      const uint64_t clusters = clusters_all / f.m;
+      point(f, f.mdev, bound, 4, f.stride, clusters > 0 ? clusters - 1 : 0, snapshot.mdev);
+    }
   }
   return snapshot;
 }

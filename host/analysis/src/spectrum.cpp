@@ -106,25 +106,37 @@ std::vector<std::pair<std::size_t, std::size_t>> FiniteRuns(std::span<const doub
   return runs;
 }
 
-// Writes segment - (least-squares line) into out; the segment is centred on its midpoint so that
-// mean and slope decouple. Long double sums: the readings may carry a large offset.
-void DetrendInto(std::span<const double> segment, std::span<double> out) {
+// Writes (segment - (least-squares line)) * window into out; the segment is centred on its
+// midpoint so that mean and slope decouple. The sums are long double and about the first value
+// (the readings may carry a large offset), in one pass: sum t (y - mean) = sum t (y - y_0) because
+// sum t = 0. The subtraction is in double, with the
+// long double mean split in two doubles: a few ulps of the residual, no more.
+void DetrendInto(std::span<const double> segment, std::span<const double> window,
+                 std::span<double> out) {
   const std::size_t length = segment.size();
   const long double centre = static_cast<long double>(length - 1) / 2.0L;
+  // About the first value, so that the partial sums stay small.
+  const long double reference = segment[0];
   long double sum = 0.0L;
-  for (const double v : segment) sum += v;
-  const long double mean = sum / static_cast<long double>(length);
-  long double sum_tx = 0.0L;
-  long double sum_tt = 0.0L;
-  for (std::size_t n = 0; n < length; ++n) {
-    const long double t = static_cast<long double>(n) - centre;
-    sum_tx += t * (segment[n] - mean);
-    sum_tt += t * t;
+  long double sum_ty = 0.0L;
+  long double t = -centre;
+  for (const double v : segment) {
+    const long double deviation = static_cast<long double>(v) - reference;
+    sum += deviation;
+    sum_ty += t * deviation;
+    t += 1.0L;
   }
-  const long double slope = sum_tt > 0.0L ? sum_tx / sum_tt : 0.0L;
-  for (std::size_t n = 0; n < length; ++n) {
-    const long double t = static_cast<long double>(n) - centre;
-    out[n] = static_cast<double>(segment[n] - mean - slope * t);
+  const long double mean = reference + sum / static_cast<long double>(length);
+  const long double n = static_cast<long double>(length);
+  const long double sum_tt = n * (n * n - 1.0L) / 12.0L;  // sum of (k - centre)^2, k < length
+  const long double slope = sum_tt > 0.0L ? sum_ty / sum_tt : 0.0L;
+  const double mean_hi = static_cast<double>(mean);
+  const double mean_lo = static_cast<double>(mean - static_cast<long double>(mean_hi));
+  const double slope_d = static_cast<double>(slope);
+  const double centre_d = static_cast<double>(centre);
+  for (std::size_t k = 0; k < length; ++k) {
+    const double tk = static_cast<double>(k) - centre_d;
+    out[k] = (((segment[k] - mean_hi) - mean_lo) - slope_d * tk) * window[k];
   }
 }
 
@@ -206,8 +218,7 @@ std::optional<Psd> WelchPsd(std::span<const double> y, double rate_hz, const Wel
   std::span<double> input = fft.input();
   for (const auto& [begin, end] : runs) {
     for (std::size_t start = begin; start + length <= end; start += hop) {
-      DetrendInto(y.subspan(start, length), input);
-      for (std::size_t n = 0; n < length; ++n) input[n] *= window[n];
+      DetrendInto(y.subspan(start, length), window, input);
       fft.Execute();
       for (std::size_t k = 1; k <= half; ++k) power_sum[k] += fft.PowerAt(k);
       ++segments;

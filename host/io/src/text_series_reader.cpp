@@ -1,154 +1,139 @@
 #include "magav/io/text_series_reader.h"
 
+#include <algorithm>
 #include <cerrno>
-#include <charconv>
-#include <cmath>
 #include <cstring>
-#include <fstream>
-#include <limits>
 #include <iostream>
+#include <iterator>
+#include <limits>
 #include <string_view>
 
 #include <fmt/format.h>
 
+#include "magav/io/mapped_file.h"
+#include "text_line.h"
+
 namespace magav::io {
 namespace {
 
-std::string_view Trim(std::string_view s) {
-  const auto first = s.find_first_not_of(" \t\r\f\v");
-  if (first == std::string_view::npos) return {};
-  const auto last = s.find_last_not_of(" \t\r\f\v");
-  return s.substr(first, last - first + 1);
-}
-
-// A plain decimal "[+-]digits[.digits]" with at most 18 significant digits: its integer mantissa and number
-// of fractional digits. Anything else (exponents, too many digits) is not fixed-point.
-bool ParseFixedPoint(std::string_view text, int64_t* mantissa, int* decimals) {
-  size_t i = 0;
-  bool negative = false;
-  if (i < text.size() && (text[i] == '+' || text[i] == '-')) negative = text[i++] == '-';
-  int64_t value = 0;
-  int digits = 0;
-  int fraction = -1;
-  for (; i < text.size(); ++i) {
-    const char c = text[i];
-    if (c == '.' && fraction < 0) {
-      fraction = 0;
-      continue;
-    }
-    if (c < '0' || c > '9') return false;
-    if (value != 0 || c != '0') ++digits;
-    if (digits > 18) return false;
-    value = value * 10 + (c - '0');
-    if (fraction >= 0) ++fraction;
-  }
-  if (fraction > kMaxFixedPointDecimals) return false;
-  *mantissa = negative ? -value : value;
-  *decimals = fraction < 0 ? 0 : fraction;
-  return true;
-}
-
 constexpr int64_t kPow10[] = {1, 10, 100, 1000, 10000, 100000, 1000000};
+constexpr int64_t kFixedPointLimit = int64_t{1} << 62;
+
+// Builds a TextSeries line by line. The fixed-point counts are kept at the largest number of decimals seen so
+// far; a value with more decimals rescales the earlier ones (at most kMaxFixedPointDecimals times in all).
+class TextSeriesBuilder {
+ public:
+  explicit TextSeriesBuilder(std::string name) : name_(std::move(name)) {}
+
+  // At most one reading per line: reserving that much avoids regrowing (and re-touching) the vectors.
+  void Reserve(size_t lines) {
+    series_.values.reserve(lines);
+    series_.counts.reserve(lines);
+  }
+
+  bool Line(std::string_view line, std::string* error) {
+    ++series_.lines;
+    detail::ParsedLine parsed;
+    if (!detail::ParseTextLine(line, name_, series_.lines, &parsed, error)) return false;
+    switch (parsed.kind) {
+      case detail::ParsedLine::Kind::kComment: return true;
+      case detail::ParsedLine::Kind::kBlank:
+        if (!series_.values.empty()) ++pending_blank_;
+        return true;
+      case detail::ParsedLine::Kind::kMissing:
+        AddMissing(pending_blank_ + 1);
+        pending_blank_ = 0;
+        return true;
+      case detail::ParsedLine::Kind::kValue: break;
+    }
+    AddMissing(pending_blank_);
+    pending_blank_ = 0;
+    series_.values.push_back(parsed.value);
+    if (fixed_) AddCount(parsed);
+    return true;
+  }
+
+  std::optional<TextSeries> Finish(std::string* error) {
+    if (series_.present() == 0) {
+      *error = fmt::format("{}: no readings (empty, or only comments)", name_);
+      return std::nullopt;
+    }
+    series_.fixed_point = fixed_;
+    series_.decimals = fixed_ ? decimals_ : 0;
+    if (!fixed_) series_.counts = {};
+    return std::move(series_);
+  }
+
+ private:
+  void AddMissing(uint64_t count) {
+    if (count == 0) return;
+    series_.values.insert(series_.values.end(), count, std::numeric_limits<double>::quiet_NaN());
+    if (fixed_) series_.counts.insert(series_.counts.end(), count, kMissingCount);
+    series_.missing += count;
+  }
+
+  void AddCount(const detail::ParsedLine& parsed) {
+    if (!parsed.fixed_point) {
+      fixed_ = false;
+      return;
+    }
+    if (parsed.decimals > decimals_) {  // bring the earlier counts to the new number of decimals
+      const int64_t scale = kPow10[parsed.decimals - decimals_];
+      for (int64_t& count : series_.counts) {
+        if (count != kMissingCount && !Scale(count, scale, &count)) {
+          fixed_ = false;
+          return;
+        }
+      }
+      decimals_ = parsed.decimals;
+    }
+    int64_t count = 0;
+    if (!Scale(parsed.mantissa, kPow10[decimals_ - parsed.decimals], &count)) {
+      fixed_ = false;
+      return;
+    }
+    series_.counts.push_back(count);
+  }
+
+  // value * scale if it stays within +-2^62 (the exact form's range).
+  static bool Scale(int64_t value, int64_t scale, int64_t* out) {
+    return !__builtin_mul_overflow(value, scale, out) && *out <= kFixedPointLimit && *out >= -kFixedPointLimit;
+  }
+
+  std::string name_;
+  TextSeries series_;
+  bool fixed_ = true;
+  int decimals_ = 0;
+  uint64_t pending_blank_ = 0;  // blank lines since the last reading: gaps once another reading follows
+};
+
+std::optional<TextSeries> ParseText(std::string_view text, const std::string& name, std::string* error) {
+  TextSeriesBuilder builder(name);
+  builder.Reserve(static_cast<size_t>(std::count(text.begin(), text.end(), '\n')) + 1);
+  if (!detail::ForEachLine(text, [&](std::string_view line) { return builder.Line(line, error); })) {
+    return std::nullopt;
+  }
+  return builder.Finish(error);
+}
 
 }  // namespace
 
 std::optional<TextSeries> ReadTextSeries(std::istream& in, const std::string& name, std::string* error) {
-  TextSeries series;
-  std::vector<int> value_decimals;
-  bool fixed = true;
-  std::string line;
-  uint64_t pending_blank = 0;  // blank lines since the last reading: gaps once another reading follows
-  const auto add_missing = [&](uint64_t count) {
-    for (uint64_t i = 0; i < count; ++i) {
-      series.values.push_back(std::numeric_limits<double>::quiet_NaN());
-      if (fixed) {
-        series.counts.push_back(kMissingCount);
-        value_decimals.push_back(0);
-      }
-    }
-    series.missing += count;
-  };
-  while (std::getline(in, line)) {
-    ++series.lines;
-    const std::string_view text = Trim(line);
-    if (text.empty()) {
-      if (!series.values.empty()) ++pending_blank;
-      continue;
-    }
-    if (text.front() == '#') continue;
-    add_missing(pending_blank);
-    pending_blank = 0;
-    if (text == "nan" || text == "NaN" || text == "NAN" || text == "-nan") {
-      add_missing(1);
-      continue;
-    }
-    double value = 0.0;
-    const char* begin = text.data();
-    const char* end = text.data() + text.size();
-    // from_chars does not take a leading '+'; accept it as people write it.
-    if (*begin == '+' && end - begin > 1 && begin[1] != '-') ++begin;
-    const auto [ptr, ec] = std::from_chars(begin, end, value);
-    if (ec == std::errc::result_out_of_range) {
-      *error = fmt::format("{}:{}: number out of range: '{}'", name, series.lines, text);
-      return std::nullopt;
-    }
-    if (ec != std::errc() || ptr != end) {
-      *error = fmt::format("{}:{}: not a number: '{}'", name, series.lines, text);
-      return std::nullopt;
-    }
-    if (!std::isfinite(value)) {
-      *error = fmt::format("{}:{}: not a finite number: '{}'", name, series.lines, text);
-      return std::nullopt;
-    }
-    series.values.push_back(value);
-    if (fixed) {
-      int64_t mantissa = 0;
-      int decimals = 0;
-      fixed = ParseFixedPoint(text, &mantissa, &decimals);
-      if (fixed) {
-        series.counts.push_back(mantissa);
-        value_decimals.push_back(decimals);
-      }
-    }
-  }
+  // A stream (standard input) cannot be mapped: read it whole, then parse like a mapped file.
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (in.bad()) {
     *error = fmt::format("{}: read error: {}", name, std::strerror(errno));
     return std::nullopt;
   }
-  if (series.present() == 0) {
-    *error = fmt::format("{}: no readings (empty, or only comments)", name);
-    return std::nullopt;
-  }
-  if (fixed) {
-    // Bring every mantissa to the largest number of decimals; give up the exact form if one would overflow.
-    int decimals = 0;
-    for (const int d : value_decimals) decimals = d > decimals ? d : decimals;
-    for (size_t i = 0; i < series.counts.size() && fixed; ++i) {
-      if (series.counts[i] == kMissingCount) continue;
-      const int64_t scale = kPow10[decimals - value_decimals[i]];
-      int64_t scaled = 0;
-      if (__builtin_mul_overflow(series.counts[i], scale, &scaled) || scaled > (int64_t{1} << 62) ||
-          scaled < -(int64_t{1} << 62)) {
-        fixed = false;
-      } else {
-        series.counts[i] = scaled;
-      }
-    }
-    series.decimals = decimals;
-  }
-  series.fixed_point = fixed;
-  if (!fixed) series.counts.clear();
-  return series;
+  return ParseText(text, name, error);
 }
 
 std::optional<TextSeries> ReadTextSeries(const std::string& path, std::string* error) {
   if (path == "-") return ReadTextSeries(std::cin, "<stdin>", error);
-  std::ifstream file(path);
-  if (!file) {
-    *error = fmt::format("cannot open '{}': {}", path, std::strerror(errno));
-    return std::nullopt;
-  }
-  return ReadTextSeries(file, path, error);
+  auto file = MappedFile::Open(path, error);
+  if (!file) return std::nullopt;
+  const auto bytes = file->bytes();
+  return ParseText(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), path, error);
 }
 
 }  // namespace magav::io

@@ -24,6 +24,7 @@ ordered_json StatisticJson(const StatisticResult& s) {
   for (size_t i = 0; i < s.points.size(); ++i) {
     const AllanPoint& p = s.points[i];
     ordered_json point = {{"m", p.m}, {"tau", p.tau}, {"dev", p.dev}, {"n", p.n}, {"rel_error_pct", p.rel_error_pct}};
+    if (p.stride > 1) point["stride"] = p.stride;  // decimated overlapping terms (OnlineAllan, --stream)
     if (i < s.uncertainty.size()) {
       const PointUncertainty& u = s.uncertainty[i];
       point["ci_lo"] = Number(u.ci_lo);
@@ -322,6 +323,7 @@ std::string FormatTable(const AnalysisReport& r) {
       if (basis && i < r.noise.size()) {
         line += fmt::format(" {:>+7.2f}  {}", r.noise[i].slope, analysis::DisplayName(r.noise[i].type));
       }
+      if (p.stride > 1) line += fmt::format("  stride {}", p.stride);  // decimated terms
       out += line + "\n";
     }
   }

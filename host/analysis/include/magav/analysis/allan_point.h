@@ -13,6 +13,9 @@ struct AllanPoint {
   double dev = 0.0;            // deviation, in the unit of the data (nT for field readings)
   uint64_t n = 0;              // number of squared differences that were summed
   double rel_error_pct = 0.0;  // seed eq. (6): 100 / sqrt(2 (K - 1)), K = non-overlapping clusters
+  // Terms taken every `stride`-th start index (1 = every term of the definition). OnlineAllan decimates the
+  // overlapping statistics above Config::full_overlap_limit; n then counts the terms actually summed.
+  uint64_t stride = 1;
 };
 
 // The state of an OnlineAllan at one moment.
@@ -21,6 +24,7 @@ struct AllanSnapshot {
   uint64_t missing = 0;  // sample slots declared missing (gaps)
   std::vector<AllanPoint> adev;   // non-overlapping, seed eq. (3); only points with n >= 2
   std::vector<AllanPoint> oadev;  // fully overlapping; only points with n >= 2
+  std::vector<AllanPoint> mdev;   // modified Allan (stability.h's definition); only points with n >= 2
   // True if some exact integer sum could not be represented: the affected points are left out
   // of adev / oadev instead of being reported wrong.
   bool overflow = false;

@@ -1,27 +1,38 @@
 #pragma once
-// OnlineAllan: exact, bounded-memory, per-sample Allan deviation (non-overlapping and overlapping)
-// of integer frequency-type samples, e.g. the magnetometer's field readings in pT counts.
+// OnlineAllan: exact, bounded-memory, per-sample Allan deviations (non-overlapping adev, overlapping oadev,
+// modified mdev) of integer frequency-type samples, e.g. the magnetometer's field readings in pT counts.
 //
-// Why integers: every sum is kept exactly (int64 cluster / window sums, 128-bit sums of squared
-// differences), so the result does not depend on the order of operations, on a large constant
-// offset (~48,000 nT = 4.8e7 counts of 1 pT) or on the length of the run. Only Snapshot() converts
-// to floating point (long double, then double). The first valid sample is subtracted from every
-// sample (an exact offset) to keep the magnitudes small.
+// Why integers: every sum is exact (integer phase and double-phase prefix sums, 128-bit sums of squared
+// differences), so the result does not depend on the order of operations, on a large constant offset (~48,000
+// nT = 4.8e7 counts of 1 pT) or on the length of the run. Only Snapshot() converts to floating point (long
+// double, then double). The first valid sample is subtracted from every sample (an exact offset).
 //
-// Definitions (tau0 = 1 / rate_hz, tau = m tau0; sample slots t = 0, 1, 2, ... in the order of the
-// Add / AddMissing calls; missing slots keep their place on the time grid):
-//  - adev, the seed's eq. (3): slots are cut into clusters [k m, (k+1) m); only complete clusters
-//    count; a cluster with a missing slot is invalid; the term (A_{k+1} - A_k)^2 (A = cluster sum)
-//    counts only if both clusters are valid. sigma^2 = sum / (2 m^2 n), n = counted terms.
-//  - oadev: term (S_{i+m} - S_i)^2 with S_i = y[i] + ... + y[i+m-1], counted only if all 2m slots
-//    i .. i+2m-1 hold samples. sigma^2 = sum / (2 m^2 n).
-//  - Points with n < 2 are omitted. Both match BatchAdev / BatchOadev (batch_allan.h) exactly.
+// Definitions (tau0 = 1 / rate_hz, tau = m tau0; sample slots t = 0, 1, 2, ... in the order of the Add /
+// AddSpan / AddMissing calls; missing slots keep their place on the time grid). With the phase
+// P[k] = y[0] + ... + y[k-1] (P[0] = 0):
+//  - adev, the seed's eq. (3): terms (P[i+2m] - 2P[i+m] + P[i])^2 for i = 0, m, 2m, ... (adjacent cluster sums),
+//    counted only if the slots i .. i+2m-1 all hold samples. sigma^2 = sum / (2 m^2 n), n = counted terms.
+//  - oadev: the same terms for every i = 0, 1, 2, ...
+//  - mdev: terms (sum_{i=j}^{j+m-1} P[i+2m] - 2P[i+m] + P[i])^2 for every j, counted only if the slots
+//    j .. j+3m-2 hold samples; sigma^2 = sum / (2 m^4 n) (stability.h, ComputeStatistic(kMdev)).
+//  - Points with n < 2 are omitted. adev and oadev match BatchAdev / BatchOadev (batch_allan.h) exactly.
 //  - rel_error_pct is the seed's eq. (6), 100 / sqrt(2 (K - 1)). adev: K - 1 = n. oadev: K is the
-//    NON-overlapping cluster count, not the number of overlapping terms: K - 1 = sum over the
-//    gap-free runs of max(0, floor(L / m) - 1) (L = run length), i.e. floor(N / m) - 1 without gaps.
+//    NON-overlapping cluster count, K - 1 = sum over the gap-free runs of max(0, floor(L / m) - 1) (L = run
+//    length). mdev: K = floor(N / m), N = every slot so far (as stability.h).
+//
+// Bounded memory at long tau (Config::full_overlap_limit, by default off): for m <= the limit every overlapping term is summed (stride 1),
+// from one ring of prefix sums shared by all such factors (about 3 limit + 2048 entries). Above the limit the
+// overlapping statistics (oadev, mdev) take their terms at a stride s(m) > 1: the start indices i = 0, s, 2s,
+// ... over the exact phase decimated by s, s = the smallest divisor of m with m / s <= limit (each such factor
+// keeps a ring of about 3 m / s entries). AllanPoint::stride says s (adev is always complete: stride 1), n is
+// the number of terms actually summed, and eq. (6) uses K - 1 = min(n, the value above) there.
+//
+// Cost per sample is O(#factors <= limit) plus O(#factors above / s), independent of the run's length;
+// AddSpan over a block of samples is the fast path (no per-sample calls).
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -33,72 +44,106 @@ namespace magav::analysis {
 
 class OnlineAllan {
  public:
-  // Largest averaging factor allowed with overlapping = true: the ring buffer holds 2 m + 1 samples
-  // (8 bytes each), so this caps it at 1 GiB. Non-overlapping factors have no such limit.
+  // Largest averaging factor allowed with overlapping (or modified) = true (keeps every decimated difference
+  // far inside 128 bits). Non-overlapping-only factors have no such limit.
   static constexpr uint64_t kMaxOverlappingFactor = uint64_t{1} << 26;
+  // full_overlap_limit that never decimates (the default: every term, as BatchOadev), and the suggested limit
+  // for long runs (the ring then stays near 3 x 4096 entries whatever the longest tau).
+  static constexpr uint64_t kNoDecimation = UINT64_MAX;
+  static constexpr uint64_t kSuggestedFullOverlapLimit = 4096;
+  // AddSpan's marker of a missing slot (the text reader's kMissingCount).
+  static constexpr int64_t kMissingSample = INT64_MIN;
 
   struct Config {
     double rate_hz = 0.0;           // sample rate f (> 0, finite); tau0 = 1 / f
     double lsb = 0.0;               // value of one count in the output unit, e.g. 0.001 nT (> 0)
     std::vector<uint64_t> factors;  // averaging factors m: non-empty, strictly increasing, >= 1
-    bool overlapping = true;        // also compute oadev (needs the ring buffer)
+    bool overlapping = true;        // also compute oadev
+    bool modified = false;          // also compute mdev (AllanSnapshot::mdev)
+    uint64_t full_overlap_limit = kNoDecimation;  // >= 1; above it oadev and mdev are decimated
   };
 
-  // Validates the configuration and allocates all memory: O(#factors) for adev, plus a ring of
-  // 2 max(m) + 1 samples for oadev, independent of the run's length.
-  // Errors (nullopt, and a message in *error if error != nullptr): empty factors, a zero factor,
-  // factors not strictly increasing, rate_hz or lsb not finite and > 0, a factor above
-  // kMaxOverlappingFactor with overlapping = true.
+  // Validates the configuration and allocates all memory (independent of the run's length).
+  // Errors (nullopt, and a message in *error if error != nullptr): empty factors, a zero factor, factors not
+  // strictly increasing, rate_hz or lsb not finite and > 0, full_overlap_limit 0, a factor above
+  // kMaxOverlappingFactor with overlapping or modified = true.
   static std::optional<OnlineAllan> Create(Config config, std::string* error);
 
-  // Appends one sample (in counts) at the next slot. O(#factors), no allocation.
+  // Appends one sample (in counts; any int64) at the next slot. No allocation.
   void Add(int64_t sample);
 
-  // Appends `count` slots without a value (a gap). Terms touching a missing slot are left out;
-  // the data on both sides are never concatenated. O(#factors), no allocation.
+  // Appends the samples in order; kMissingSample marks a missing slot. The fast path. No allocation.
+  void AddSpan(std::span<const int64_t> samples);
+
+  // Appends `count` slots without a value (a gap). Terms touching a missing slot are left out; the data on both
+  // sides are never concatenated. O(#factors) for any count, no allocation.
   void AddMissing(uint64_t count);
 
-  // The deviations of everything added so far (valid at any moment; allocates the result).
-  // Points with n < 2, and points whose exact sums overflowed, are omitted (overflow = true).
+  // The deviations of everything added so far (valid at any moment; allocates the result). Points with n < 2,
+  // and points whose exact sums could not be represented, are omitted (overflow = true).
   AllanSnapshot Snapshot() const;
 
   const Config& config() const { return config_; }
 
  private:
-  // Non-overlapping state of one factor: the cluster being filled and the previous one.
-  struct AdevState {
-    uint64_t m = 1;
-    uint64_t filled = 0;  // slots of the current cluster seen so far, 0 .. m-1
-    int64_t cluster_sum = 0;
-    int64_t previous_sum = 0;
-    bool cluster_valid = true;
-    bool previous_valid = false;
-    ExactSquareSum squares;
+  // Block of slots processed together (AddSpan cuts longer spans into blocks).
+  static constexpr uint64_t kBlock = 2048;
+
+  // An exact sum of squares: 128 bits plus a count of carries out of them (any carry = overflow).
+  struct SquareSum {
+    Uint128 sum = 0;
+    uint64_t carries = 0;
+    uint64_t terms = 0;
+    bool overflow = false;  // a term did not fit (decimated path)
   };
-  // Overlapping state of one factor: sums of the newest m samples and of the m before them,
-  // both inside the current gap-free run.
-  struct OadevState {
+
+  struct Factor {
     uint64_t m = 1;
-    int64_t recent_sum = 0;
-    int64_t older_sum = 0;
-    uint64_t closed_run_differences = 0;  // sum of max(0, floor(L/m) - 1) over finished runs
-    ExactSquareSum squares;
+    uint64_t stride = 1;  // 1: the shared full-rate ring; > 1: the decimated ring below
+    SquareSum adev, oadev, mdev;
+    uint64_t closed_run_differences = 0;  // sum of max(0, floor(L/m) - 1) over finished gap-free runs
+    uint64_t largest_difference = 0;      // max |P[i+2m] - 2P[i+m] + P[i]| over the valid terms (bounds mdev)
+    std::vector<uint64_t> phase;          // decimated P[k s] (low 64 bits) at [k & mask] (stride > 1)
+    std::vector<Uint128> phase_sum;       // decimated Q[k s] at [k & mask], Q[k] = P[0] + ... + P[k-1]
+    uint64_t mask = 0;
   };
 
   explicit OnlineAllan(Config config);
-  void AddOverlapping(int64_t value);
+  template <bool kMarkers>
+  void Process(std::span<const int64_t> block);
+  void ProcessFullRate(Factor& f, uint64_t first_slot, uint64_t count);
+  void ProcessDecimated(Factor& f, uint64_t first_slot, uint64_t count);
+  void CloseRun(uint64_t run);
 
   Config config_;
-  std::vector<AdevState> adev_;
-  std::vector<OadevState> oadev_;
-  std::vector<int64_t> ring_;  // value of slot t at ring_[t % ring_.size()]
+  std::vector<Factor> factors_;
+  // The full-rate ring: low 64 bits of P[k] and Q[k] at [k & ring_mask_] (differences are exact mod 2^64).
+  std::vector<uint64_t> ring_phase_, ring_phase_sum_;
+  uint64_t ring_mask_ = 0;
+  bool any_decimated_ = false;
+  // Per block: the run length at each slot.
+  std::vector<uint64_t> block_run_;
+  std::vector<Uint128> block_phase_sum_;  // exact Q of the block, for the decimated mdev rings
+  bool decimated_modified_ = false;
+  std::vector<uint64_t> block_closed_runs_;
+  bool block_gap_free_ = false;    // the block has no missing slot: run = block_run_before_ + i + 1
+  uint64_t block_run_before_ = 0;
+  // In a gap-free block, the first index i with run >= need (count if none).
+  uint64_t ValidFrom(uint64_t need, uint64_t count) const {
+    const uint64_t skip = need > block_run_before_ + 1 ? need - block_run_before_ - 1 : 0;
+    return skip < count ? skip : count;
+  }
+
+  Uint128 phase_ = 0;      // P[slots_], modulo 2^128
+  Uint128 phase_sum_ = 0;  // Q[slots_ + 1]
   bool have_offset_ = false;
-  int64_t offset_ = 0;         // first valid sample
+  int64_t offset_ = 0;     // first valid sample
   bool offset_overflow_ = false;
+  uint64_t max_magnitude_ = 0;  // largest |sample - offset|: bounds every full-rate difference
   uint64_t samples_ = 0;
   uint64_t missing_ = 0;
-  uint64_t slots_ = 0;         // samples_ + missing_
-  uint64_t run_ = 0;           // valid slots since the last missing one
+  uint64_t slots_ = 0;     // samples_ + missing_
+  uint64_t run_ = 0;       // valid slots since the last missing one
 };
 
 }  // namespace magav::analysis

@@ -4,19 +4,16 @@
 //
 // Device time passes only in Step(): one sample period of the excitation, then one pass of the firmware's
 // main loop. So the simulator runs as fast as the host can drive it, or paced, and is fully reproducible.
+// The model HAL itself is sim::SimulatedSensor, shared with the emulated board image.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 
 #include "magav/firmware/magnetometer_firmware.h"
-#include "magav/model/model_excitation_drive.h"
-#include "magav/model/model_peak_capture.h"
-#include "magav/model/model_sample_clock.h"
-#include "magav/model/model_timebase.h"
 #include "magav/sim/core_presets.h"
-#include "magav/sim/environment.h"
 #include "magav/sim/packet_queue_link.h"
+#include "magav/sim/simulated_sensor.h"
 
 namespace magav::sim {
 
@@ -41,21 +38,13 @@ class SimulatedDevice {
   size_t Receive(uint8_t* out, size_t capacity) { return link_.HostReceive(out, capacity); }
   Link& link() { return link_; }
 
-  double device_time_s() const;
+  double device_time_s() const { return sensor_.device_time_s(); }
   const firmware::MagnetometerFirmware& firmware() const { return firmware_; }
-  const CorePreset& preset() const { return preset_; }
+  const CorePreset& preset() const { return sensor_.preset(); }
 
  private:
-  static firmware::FirmwareConfig MakeConfig(const CorePreset& preset, uint64_t seed);
-
-  const CorePreset& preset_;
-  model::ModelTimebase timebase_;
-  Environment environment_;
-  model::ModelExcitationDrive drive_;
-  model::ModelPeakCapture capture_;
-  model::ModelSampleClock clock_;
+  SimulatedSensor sensor_;
   Link link_;
-  hal::PeakCapture* captures_[1];
   firmware::MagnetometerFirmware firmware_;
   hal::Status init_status_;
 };

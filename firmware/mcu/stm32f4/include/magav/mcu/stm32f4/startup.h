@@ -1,0 +1,16 @@
+// What the startup code (src/startup.cpp) expects from an image: main() and, optionally, strong definitions
+// of the interrupt handlers below (all others, and these if not defined, go to DefaultHandler: a fault
+// loop that the watchdog resets).
+#pragma once
+
+extern "C" {
+int main();
+void Reset_Handler();
+void DefaultHandler();
+void HardFault_Handler();
+void SysTick_Handler();
+void TIM2_IRQHandler();
+void SPI1_IRQHandler();
+void USART1_IRQHandler();
+void OTG_FS_IRQHandler();
+}

@@ -1,0 +1,14 @@
+# The MCU side of the CPLD link (docs/cpld-registers.md): register map, record codec, and the HAL backends
+# PeakCapture and ExcitationDrive over hal::SpiBus. Freestanding: the Black Pill image links it.
+add_library(magav_cpld STATIC
+  src/cpld_registers.cpp
+  src/cpld_link.cpp
+  src/cpld_peak_capture.cpp
+  src/cpld_excitation_drive.cpp)
+target_include_directories(magav_cpld PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(magav_cpld PUBLIC magav_hal)
+magav_freestanding(magav_cpld)
+magav_set_warnings(magav_cpld)
+
+# The register-level CPLD model on top of the physics model (host tests, emulated board).
+add_subdirectory(model)

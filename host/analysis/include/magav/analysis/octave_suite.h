@@ -1,0 +1,76 @@
+#pragma once
+// The batch stability suite: adev, oadev, mdev, tdev, hdev, ohdev (and totdev on request) for any
+// list of averaging factors, in cache-blocked passes over the data (one per factor, reading the
+// input, never a copy of it), on several threads, with results that are BIT-FOR-BIT the same for
+// every thread count. Cost: about 3 ns per reading and factor, all six statistics, on one core.
+//
+// Definitions, gap rules, n and rel_error_pct are exactly those of stability.h (ComputeSeries); the
+// deviations agree with it within 1e-12 relative (tests/batch_suite; not bit for bit: the arithmetic
+// differs). Precision: the block prefixes are double-double, the phase inside a block a compensated
+// running sum, and the phase is always taken relative to the block being summed, so a 48,000 nT
+// offset or a long random walk costs no digits that ComputeSeries keeps.
+//
+// Design:
+//  - The slots are cut into blocks of kSuiteBlockSlots. One parallel pass computes, per block, the
+//    compensated sum of y - ref (ref = mean of the first block's present values), the sum of its
+//    running sums and its missing count; a short sequential prefix over the blocks gives the phase
+//    X and the cumulative phase at every block boundary in double-double. Nothing of size N is
+//    stored: memory is O(N / kSuiteBlockSlots) beyond the input.
+//  - The main pass visits every block of term indices i once per factor m and regenerates the phase
+//    it needs (at i, i+m, i+2m, i+3m) from the block prefixes ("cursors" that always start at a
+//    block boundary, so a value never depends on who computed it). The factors m <= block share one
+//    L1/L2-resident tile of compensated phase; larger factors read four short runs side by side.
+//    One fused loop per factor gives oadev, ohdev and mdev (v_{j+1} = v_j + d3_j, in two chains);
+//    adev and hdev take every m-th term.
+//  - Blocks are grouped into a FIXED number of groups that depends only on N; threads take whole
+//    groups; each group's partial sums are kept in block order and the groups are merged in group
+//    order. Hence the thread count changes the speed, never a bit of the result.
+//  - Exact-integer form: when the readings are integer counts (counts[i] * lsb == values[i]), adev
+//    and oadev are computed from exact 64-bit phase and 128-bit sums of squares: bit for bit the
+//    values of OnlineAllan (online_allan.h) with the same lsb.
+// totdev keeps today's implementation (ComputeSeries, single-threaded, O(N) memory). The oadev
+// error of eq. (6) needs the gap-free runs: one sequential pass when the data have gaps.
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "magav/analysis/stability.h"
+
+namespace magav::analysis {
+
+// Slots per block of the fixed decomposition (a power of two).
+inline constexpr uint64_t kSuiteBlockSlots = 2048;
+// A missing reading in SuiteRequest::counts (the same value as io::kMissingCount).
+inline constexpr int64_t kSuiteMissingCount = INT64_MIN;
+// The most threads DefaultSuiteThreads() proposes.
+inline constexpr unsigned kMaxDefaultSuiteThreads = 8;
+
+struct SuiteRequest {
+  std::span<const double> values;      // frequency-type data at rate_hz; non-finite = missing
+  // Optional exact form of `values`: counts[i] * lsb == values[i], kSuiteMissingCount = missing.
+  // When given (same size as values, lsb finite and > 0), adev and oadev use exact integers.
+  std::span<const int64_t> counts;
+  double lsb = 0.0;
+  double rate_hz = 0.0;
+  std::vector<Statistic> stats;        // in the order wanted in the result
+  std::vector<uint64_t> factors;       // any list of averaging factors (0 and duplicates ignored)
+  unsigned threads = 0;                // 0: DefaultSuiteThreads()
+};
+
+struct SuiteResult {
+  std::vector<StatisticSeries> series;  // one per requested statistic, in request order
+  bool exact_allan = false;             // adev / oadev came from the exact integer path
+  bool overflow = false;                // exact path: some 128-bit sum overflowed (points left out)
+};
+
+// std::thread::hardware_concurrency(), at least 1, at most kMaxDefaultSuiteThreads.
+unsigned DefaultSuiteThreads();
+
+// The suite. nullopt + *error (one line) if rate_hz is not finite and > 0, counts are given with a
+// size different from values or a bad lsb. Points that do not exist are left out, as ComputeSeries.
+std::optional<SuiteResult> ComputeSuite(const SuiteRequest& request, std::string* error);
+
+}  // namespace magav::analysis

@@ -1,0 +1,161 @@
+#include "suite_kernel.h"
+
+namespace magav::analysis::detail {
+namespace {
+
+// Sum of term(t)^2 for t = begin, begin + stride, ... < end, with four independent partial sums
+// (a fixed order: the result does not depend on anything but the data).
+template <typename Term>
+double SumOfSquares(uint64_t begin, uint64_t end, uint64_t stride, const Term& term) {
+  double partial[4] = {0.0, 0.0, 0.0, 0.0};
+  uint64_t t = begin;
+  for (; t + 3 * stride < end; t += 4 * stride) {
+    for (uint64_t q = 0; q < 4; ++q) {
+      const double d = term(t + q * stride);
+      partial[q] += d * d;
+    }
+  }
+  for (; t < end; t += stride) {
+    const double d = term(t);
+    partial[0] += d * d;
+  }
+  return (partial[0] + partial[1]) + (partial[2] + partial[3]);
+}
+
+// The same leaving out the terms for which keep(t) is false; counts the kept ones.
+template <typename Term, typename Keep>
+double SumOfKeptSquares(uint64_t begin, uint64_t end, uint64_t stride, const Term& term,
+                        const Keep& keep, uint64_t* kept) {
+  double sum = 0.0;
+  uint64_t n = 0;
+  for (uint64_t t = begin; t < end; t += stride) {
+    if (!keep(t)) continue;
+    const double d = term(t);
+    sum += d * d;
+    ++n;
+  }
+  *kept = n;
+  return sum;
+}
+
+}  // namespace
+
+void SuiteBlockTerms(const SuiteCursors& c, uint64_t first, uint64_t count, uint64_t m,
+                     uint64_t slots, double mdev_start, const SuiteWanted& wanted,
+                     SuiteBlockSums& out) {
+  const double* x0 = c.x0;
+  const double* x1 = c.x1;
+  const double* x2 = c.x2;
+  const double* x3m1 = c.x3m1;
+  const bool gaps = c.c0 != nullptr;
+  // d2_i = X(i+2m) - 2X(i+m) + X(i) for i <= N - 2m; d3_i = X(i+3m) - 3X(i+2m) + 3X(i+m) - X(i)
+  // for i <= N - 3m; mdev's v_j for j <= N + 1 - 3m.
+  const auto second = [&](uint64_t t) { return (x2[t] - x1[t]) - (x1[t] - x0[t]); };
+  const auto third = [&](uint64_t t) { return (x3m1[t + 1] - x0[t]) - 3.0 * (x2[t] - x1[t]); };
+  const uint64_t allan_end = TermsUpTo(first, count, 2 * m, slots);
+  const uint64_t hadamard_end = TermsUpTo(first, count, 3 * m, slots);
+  const uint64_t mdev_end = TermsUpTo(first, count, 3 * m, slots + 1);
+  const uint64_t aligned = (m - first % m) % m;  // first t with i a multiple of m
+
+  // Terms keep their slots [i, i + span) free of missing ones.
+  const auto allan_keep = [&](uint64_t t) { return c.c2[t] == c.c0[t]; };
+  const auto hadamard_keep = [&](uint64_t t) { return c.c3m1[t + 1] == c.c0[t]; };
+
+  const auto add = [&](SuiteKind kind, uint64_t begin, uint64_t end, uint64_t stride,
+                       const auto& term, const auto& keep) {
+    if (!wanted.kind[kind] || begin >= end) return;
+    if (gaps) {
+      uint64_t kept = 0;
+      out.sum[kind] += SumOfKeptSquares(begin, end, stride, term, keep, &kept);
+      out.n[kind] += kept;
+    } else {
+      out.sum[kind] += SumOfSquares(begin, end, stride, term);
+      out.n[kind] += (end - begin + stride - 1) / stride;
+    }
+  };
+  add(kSuiteAdev, aligned, allan_end, m, second, allan_keep);
+  add(kSuiteHdev, aligned, hadamard_end, m, third, hadamard_keep);
+  if (!gaps) {
+    // One fused pass: d2 and d3 once per t, every overlapping statistic from them.
+    const bool want_oadev = wanted.kind[kSuiteOadev];
+    const bool want_ohdev = wanted.kind[kSuiteOhdev];
+    const bool want_mdev = wanted.kind[kSuiteMdev] && mdev_end > 0;
+    double oadev[2] = {0.0, 0.0};
+    double ohdev[2] = {0.0, 0.0};
+    // mdev's v_{t+1} = v_t + d3_t is a chain of additions; two chains, over the two halves of the
+    // block, overlap in time. The second starts from v_h = v_0 + (sum of d3_t, t < h).
+    const uint64_t half = hadamard_end / 2;
+    double v_half = mdev_start;
+    if (want_mdev && half > 0) {
+      // Four partial sums, partial q over t = q mod 4 (named, not an array indexed by t & 3: those
+      // sums went through memory, a store-to-load chain per term).
+      double p0 = 0.0, p1 = 0.0, p2 = 0.0, p3 = 0.0;
+      uint64_t t = 0;
+      for (; t + 4 <= half; t += 4) {
+        p0 += third(t);
+        p1 += third(t + 1);
+        p2 += third(t + 2);
+        p3 += third(t + 3);
+      }
+      if (t < half) p0 += third(t);
+      if (t + 1 < half) p1 += third(t + 1);
+      if (t + 2 < half) p2 += third(t + 2);
+      v_half += (p0 + p1) + (p2 + p3);
+    }
+    double mdev[2] = {0.0, 0.0};
+    double v[2] = {mdev_start, v_half};
+    const auto step = [&](uint64_t t, int chain) {
+      const double s0 = x1[t] - x0[t];
+      const double s1 = x2[t] - x1[t];
+      const double d2 = s1 - s0;
+      const double d3 = (x3m1[t + 1] - x0[t]) - 3.0 * s1;
+      oadev[chain] += d2 * d2;
+      ohdev[chain] += d3 * d3;
+      mdev[chain] += v[chain] * v[chain];
+      v[chain] += d3;
+    };
+    for (uint64_t t = 0; t < half; ++t) {
+      step(t, 0);
+      step(t + half, 1);
+    }
+    for (uint64_t t = 2 * half; t < hadamard_end; ++t) step(t, 1);
+    for (uint64_t t = hadamard_end; t < allan_end; ++t) {
+      const double d2 = second(t);
+      oadev[t & 1] += d2 * d2;
+    }
+    if (want_oadev) {
+      out.sum[kSuiteOadev] += oadev[0] + oadev[1];
+      out.n[kSuiteOadev] += allan_end;
+    }
+    if (want_ohdev) {
+      out.sum[kSuiteOhdev] += ohdev[0] + ohdev[1];
+      out.n[kSuiteOhdev] += hadamard_end;
+    }
+    if (want_mdev) {
+      if (mdev_end > hadamard_end) mdev[1] += v[1] * v[1];
+      out.sum[kSuiteMdev] += mdev[0] + mdev[1];
+      out.n[kSuiteMdev] += mdev_end;
+    }
+    return;
+  }
+  add(kSuiteOadev, 0, allan_end, 1, second, allan_keep);
+  add(kSuiteOhdev, 0, hadamard_end, 1, third, hadamard_keep);
+
+  if (wanted.kind[kSuiteMdev] && mdev_end > 0) {
+    // v_{j+1} = v_j + d3_j: exact algebra, so the values in a gap cancel from every kept term.
+    double v = mdev_start;
+    double sum = 0.0;
+    uint64_t n = 0;
+    for (uint64_t t = 0; t < mdev_end; ++t) {
+      if (!gaps || c.c3m1[t] == c.c0[t]) {
+        sum += v * v;
+        ++n;
+      }
+      if (t + 1 < mdev_end) v += third(t);
+    }
+    out.sum[kSuiteMdev] += sum;
+    out.n[kSuiteMdev] += n;
+  }
+}
+
+}  // namespace magav::analysis::detail

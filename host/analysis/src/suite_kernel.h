@@ -1,0 +1,50 @@
+#pragma once
+// The batch suite's inner loops (internal to magav_analysis): the terms of every statistic at one
+// averaging factor m for one block of term indices, from regenerated phase.
+
+#include <cstdint>
+
+namespace magav::analysis::detail {
+
+// The statistics that share the phase differences (tdev is mdev rescaled).
+enum SuiteKind { kSuiteAdev, kSuiteOadev, kSuiteMdev, kSuiteHdev, kSuiteOhdev, kSuiteKinds };
+
+struct SuiteWanted {
+  bool kind[kSuiteKinds] = {};
+};
+
+// Sums of squared terms and term counts of one block.
+struct SuiteBlockSums {
+  double sum[kSuiteKinds] = {};
+  uint64_t n[kSuiteKinds] = {};
+};
+
+// Phase (relative to any common reference) and missing-slot counts at the term indices
+// i = first .. first + count - 1 shifted by 0, m, 2m and 3m - 1: x0[t] = X(first + t),
+// x1[t] = X(first + t + m), x2[t] = X(first + t + 2m), x3m1[t] = X(first + t + 3m - 1) (count + 1
+// values); the same for the counts (nullptr when no slot these terms touch is missing).
+struct SuiteCursors {
+  const double* x0 = nullptr;
+  const double* x1 = nullptr;
+  const double* x2 = nullptr;
+  const double* x3m1 = nullptr;
+  const uint64_t* c0 = nullptr;
+  const uint64_t* c2 = nullptr;
+  const uint64_t* c3m1 = nullptr;
+};
+
+// The terms of block [first, first + count) at factor m for a series of N slots.
+// mdev_start = v_first = sum_{i=first}^{first+m-1} d2_i (only read if some mdev term exists).
+void SuiteBlockTerms(const SuiteCursors& cursors, uint64_t first, uint64_t count, uint64_t m,
+                     uint64_t slots, double mdev_start, const SuiteWanted& wanted,
+                     SuiteBlockSums& out);
+
+// The number of term indices t < count (i = first + t) with i + offset <= limit, i.e. the length
+// of a prefix of the block: 0 if none.
+inline uint64_t TermsUpTo(uint64_t first, uint64_t count, uint64_t offset, uint64_t limit) {
+  if (limit < offset || limit - offset < first) return 0;
+  const uint64_t last = limit - offset - first;  // largest t
+  return last + 1 < count ? last + 1 : count;
+}
+
+}  // namespace magav::analysis::detail

@@ -1,0 +1,197 @@
+// magav analyze --input-format (text, f64, f32, i32, native, auto) and --stream, run as a user runs them: the
+// binary readers give the results of the same values as text, the streamed accumulator agrees with the batch
+// path, decimated points say their stride, and bad input is one clean error line.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandRun {
+  int status = -1;
+  std::string out, err;
+};
+
+class InputFormat : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("magav-input-" + std::to_string(::getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  static std::string Slurp(const fs::path& p) {
+    std::ifstream f(p, std::ios::binary);
+    std::stringstream s;
+    s << f.rdbuf();
+    return s.str();
+  }
+
+  CommandRun Magav(const std::string& args) {
+    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
+    const std::string command = "cd '" + dir_.string() + "' && '" MAGAV_BINARY "' " + args + " </dev/null >'" +
+                                out.string() + "' 2>'" + err.string() + "'";
+    const int raw = std::system(command.c_str());
+    CommandRun run;
+    run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    run.out = Slurp(out);
+    run.err = Slurp(err);
+    return run;
+  }
+
+  nlohmann::json Json(const std::string& args) {
+    const CommandRun run = Magav(args + " --format json");
+    EXPECT_EQ(run.status, 0) << run.err;
+    return run.status == 0 ? nlohmann::json::parse(run.out) : nlohmann::json::object();
+  }
+
+  void WriteBytes(const std::string& name, const std::string& bytes) {
+    std::ofstream(dir_ / name, std::ios::binary) << bytes;
+  }
+
+  void ExpectCleanError(const CommandRun& run, const std::string& must_contain) {
+    EXPECT_NE(run.status, 0);
+    EXPECT_NE(run.status, -1) << "crashed";
+    EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+    EXPECT_NE(run.err.find(must_contain), std::string::npos) << run.err;
+    EXPECT_TRUE(run.out.empty());
+  }
+
+  fs::path dir_;
+};
+
+// White noise around 48,000 nT with 3 decimals, and the same values as text and as raw doubles.
+std::vector<double> Readings(size_t count) {
+  std::mt19937_64 random(3);
+  std::normal_distribution<double> noise(0.0, 2000.0);  // in pT
+  std::vector<double> values;
+  for (size_t i = 0; i < count; ++i) values.push_back(static_cast<double>(48000000 + std::llround(noise(random))) / 1000.0);
+  return values;
+}
+
+std::string AsText(const std::vector<double>& values) {
+  std::string text = "# test readings\n";
+  char line[64];
+  for (const double v : values) {
+    std::snprintf(line, sizeof line, "%.3f\n", v);
+    text += line;
+  }
+  return text;
+}
+
+std::string AsF64(const std::vector<double>& values) {
+  std::string bytes(values.size() * 8, '\0');
+  for (size_t i = 0; i < values.size(); ++i) {
+    uint64_t bits = 0;
+    std::memcpy(&bits, &values[i], 8);
+    for (int b = 0; b < 8; ++b) bytes[8 * i + static_cast<size_t>(b)] = static_cast<char>((bits >> (8 * b)) & 0xFF);
+  }
+  return bytes;
+}
+
+double RelDiff(double a, double b) { return a == b ? 0.0 : std::fabs(a - b) / std::fabs(b); }
+
+// The points up to max_m (the streamed accumulator decimates above 4096) agree.
+void ExpectSameCurves(const nlohmann::json& a, const nlohmann::json& b, const std::string& stat, double tolerance,
+                      uint64_t max_m = UINT64_MAX) {
+  const auto& pa = a["stats"][stat];
+  const auto& pb = b["stats"][stat];
+  ASSERT_EQ(pa.size(), pb.size()) << stat;
+  ASSERT_FALSE(pa.empty()) << stat;
+  for (size_t i = 0; i < pa.size(); ++i) {
+    EXPECT_EQ(pa[i]["m"], pb[i]["m"]);
+    if (pa[i]["m"].get<uint64_t>() > max_m) continue;
+    EXPECT_EQ(pa[i]["n"], pb[i]["n"]) << stat << " m " << pa[i]["m"];
+    EXPECT_LE(RelDiff(pa[i]["dev"].get<double>(), pb[i]["dev"].get<double>()), tolerance)
+        << stat << " m " << pa[i]["m"];
+  }
+}
+
+TEST_F(InputFormat, RawDoublesGiveTheResultsOfTheSameText) {
+  const auto values = Readings(20000);
+  WriteBytes("r.txt", AsText(values));
+  WriteBytes("r.f64", AsF64(values));
+  WriteBytes("r.bin", AsF64(values));
+  const auto text = Json("analyze r.txt --rate 100 --stats adev,oadev,mdev --no-psd");
+  const auto f64 = Json("analyze r.f64 --rate 100 --stats adev,oadev,mdev --no-psd");
+  const auto named = Json("analyze r.bin --input-format f64 --rate 100 --stats adev,oadev,mdev --no-psd");
+  for (const char* stat : {"adev", "oadev", "mdev"}) {
+    ExpectSameCurves(text, f64, stat, 1e-12);
+    ExpectSameCurves(f64, named, stat, 0.0);
+  }
+}
+
+TEST_F(InputFormat, StreamAgreesWithTheWholeFile) {
+  const auto values = Readings(30000);
+  WriteBytes("s.txt", AsText(values));
+  WriteBytes("s.f64", AsF64(values));
+  const std::string stats = " --rate 100 --stats adev,oadev,mdev,tdev --no-psd";
+  const auto whole = Json("analyze s.txt" + stats);
+  const auto streamed_text = Json("analyze s.txt --stream" + stats);
+  const auto streamed_f64 = Json("analyze s.f64 --stream" + stats);
+  EXPECT_EQ(streamed_text["arithmetic"], "exact-integer");
+  EXPECT_EQ(streamed_text["samples"], 30000);
+  for (const char* stat : {"adev", "oadev", "mdev", "tdev"}) {
+    ExpectSameCurves(whole, streamed_text, stat, 1e-12, 4096);
+    ExpectSameCurves(whole, streamed_f64, stat, 1e-12, 4096);  // f64 values with 3 decimals: the same exact counts
+  }
+}
+
+TEST_F(InputFormat, StreamedPointsAboveTheLimitSayTheirStride) {
+  const auto values = Readings(60000);
+  WriteBytes("l.f64", AsF64(values));
+  const auto result = Json("analyze l.f64 --stream --rate 1000 --stats oadev,mdev");
+  bool seen = false;
+  for (const auto& p : result["stats"]["oadev"]) {
+    const uint64_t m = p["m"];
+    if (m <= 4096) {
+      EXPECT_FALSE(p.contains("stride")) << "m " << m;
+      EXPECT_EQ(p["n"], 60000 + 1 - 2 * m) << "m " << m;
+      continue;
+    }
+    // The smallest s dividing m with m / s <= 4096; terms i = 0, s, 2s, ... with i + 2m <= N.
+    const uint64_t s = m / 4096;
+    ASSERT_TRUE(p.contains("stride")) << "m " << m;
+    EXPECT_EQ(p["stride"], s);
+    EXPECT_EQ(p["n"], (60000 - 2 * m) / s + 1) << "m " << m;
+    seen = true;
+  }
+  EXPECT_TRUE(seen);
+  const CommandRun table = Magav("analyze l.f64 --stream --rate 1000 --stats oadev");
+  EXPECT_NE(table.out.find("stride 2"), std::string::npos) << table.out;
+}
+
+TEST_F(InputFormat, BadFormatsAreCleanErrors) {
+  WriteBytes("t.txt", "1.0\n2.0\n3.5\n");
+  WriteBytes("d.bin", AsF64({1.0, 2.0, 3.0}));
+  WriteBytes("odd.f64", AsF64({1.0, 2.0, 3.0}) + "xyz");
+  ExpectCleanError(Magav("analyze t.txt --input-format double"), "--input-format");
+  ExpectCleanError(Magav("analyze d.bin"), "--input-format");
+  ExpectCleanError(Magav("analyze odd.f64"), "not a whole number");
+  ExpectCleanError(Magav("analyze t.txt --input-format f64"), "not a whole number");
+  ExpectCleanError(Magav("analyze d.bin --input-format native"), "not a magav recording");
+  ExpectCleanError(Magav("analyze d.bin --input-format text"), "not a number");
+  ExpectCleanError(Magav("analyze odd.f64 --stream"), "not a whole number");
+  ExpectCleanError(Magav("analyze t.txt --stream --stats hdev"), "--stream");
+  ExpectCleanError(Magav("analyze t.txt --stream --taus all"), "--stream");
+  ExpectCleanError(Magav("analyze - --input-format f64"), "standard input");
+}
+
+}  // namespace
