@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <thread>
 #include <vector>
 
 #include <fmt/format.h>
@@ -66,8 +67,8 @@ bool ResumeStream(device::DeviceSession& session, DeviceRun* run, Clock::time_po
   return session.Resume(gap, error);
 }
 
-// Waits for the lost device to come back and resumes its stream. false: it did not come back in time, the user
-// pressed Ctrl-C, or another device answered (run->error says which).
+// Waits for the lost device to come back and resumes its stream. false: it did not come back in time or the user
+// pressed Ctrl-C (run->error says which, with the last attempt's error, e.g. that another device answered).
 bool Reconnect(device::DeviceSession& session, const DeviceRunOptions& options, DeviceRun* run,
                Clock::time_point last_packet, const std::string& why, const ReconnectSinks& sinks) {
   if (sinks.lost) sinks.lost(why);
@@ -96,11 +97,10 @@ bool Reconnect(device::DeviceSession& session, const DeviceRunOptions& options, 
       ++run->reconnects;
       return true;
     }
-    if (resume_error.starts_with("a different device")) {
-      run->error = fmt::format("{}; {}", why, resume_error);
-      return false;
-    }
-    last_attempt = resume_error;  // lost again while setting up: keep waiting
+    // Lost again while setting it up, or another device at the same place (a reused tty name): keep waiting
+    // for ours, after a pause so that a device that keeps answering wrongly is not hammered.
+    last_attempt = resume_error;
+    std::this_thread::sleep_for(wait);
   }
 }
 

@@ -86,7 +86,13 @@ int RunLive(const LiveOptions& options) {
   if (max_m < 1) max_m = 1;
   const auto factors = AveragingFactors(*taus, rate, max_m, &error);
   if (!factors) return Fail(error);
-  auto allan = analysis::OnlineAllan::Create({rate, kDeviceLsbNt, *factors, true}, &error);
+  analysis::OnlineAllan::Config allan_config;
+  allan_config.rate_hz = rate;
+  allan_config.lsb = kDeviceLsbNt;
+  allan_config.factors = *factors;
+  allan_config.overlapping = true;
+  allan_config.modified = true;  // mdev too: it separates white from flicker phase noise (quantization)
+  auto allan = analysis::OnlineAllan::Create(allan_config, &error);
   if (!allan) return Fail(error);
 
   // With --record every packet received goes to the recording as it arrives, flushed as it goes.
@@ -171,6 +177,7 @@ int RunLive(const LiveOptions& options) {
   result.overflow = snapshot.overflow;
   result.Add("adev", snapshot.adev);
   result.Add("oadev", snapshot.oadev);
+  result.Add("mdev", snapshot.mdev);
   result.device = run.identity;
   result.stream = session.counters();
   report::DeriveNoise(result);

@@ -52,5 +52,13 @@ TEST(SuiteNoiseId, EqualsIdentifyAlphaOnEveryNoise) {
   }
 }
 
+// Long enough (2.2 M points) for the cache-blocked pass of the large factors to cross its chunks: m >= 65536 with
+// at least 30 averaged points.
+TEST(SuiteNoiseId, EqualsIdentifyAlphaAcrossTheChunksOfTheLargeFactorPass) {
+  std::vector<double> y = suite_testing::Flicker(2200000, 34);
+  for (std::size_t k = 1000; k < 1003; ++k) y[k] = std::numeric_limits<double>::quiet_NaN();  // a short gap
+  ExpectSameAsIdentifyAlpha(y, 2);
+}
+
 }  // namespace
 }  // namespace magav::analysis

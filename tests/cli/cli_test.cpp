@@ -98,6 +98,16 @@ TEST_F(CliTest, SimThenAnalyzeEqualsLiveWithTheSameSeed) {
   }
   EXPECT_EQ(a["noise"], b["noise"]);
   EXPECT_EQ(a["q"], b["q"]);
+  // mdev: live accumulates it exactly in integers, analyze in double precision (offset removed, compensated).
+  const CommandResult analyze_mdev = Magav("analyze r.txt --rate 1000 --stats mdev --no-psd --format json");
+  ASSERT_EQ(analyze_mdev.status, 0) << analyze_mdev.err;
+  const auto am = nlohmann::json::parse(analyze_mdev.out)["stats"]["mdev"];
+  ASSERT_EQ(am.size(), b["stats"]["mdev"].size());
+  for (size_t i = 0; i < am.size(); ++i) {
+    EXPECT_EQ(am[i]["m"], b["stats"]["mdev"][i]["m"]);
+    EXPECT_EQ(am[i]["n"], b["stats"]["mdev"][i]["n"]);
+    EXPECT_NEAR(am[i]["dev"].get<double>() / b["stats"]["mdev"][i]["dev"].get<double>(), 1.0, 1e-12) << i;
+  }
   EXPECT_EQ(b["device"]["simulated"], true);
   EXPECT_EQ(b["stream"]["gaps"], 0);
   EXPECT_EQ(b["stream"]["bad_crc"], 0);
@@ -462,6 +472,7 @@ TEST_F(CliTest, RecordWithReconnectResumesWhenTheDeviceComesBack) {
   ASSERT_EQ(std::system(command.c_str()), 0);
   ASSERT_EQ(std::system(("cd '" + dir_.string() + "' && " + WaitForRecording("r.mgv")).c_str()), 0);
   ::kill(first.pid, SIGKILL);
+  fs::remove(port);  // as udev removes a by-id link on unplug (the freed pty number may go to another test)
   ::usleep(500000);
   const PtyDevice second = StartPtyDevice(dir_, "--core ribbon --seed 8 --realtime");
   ASSERT_GT(second.pid, 0);

@@ -179,11 +179,15 @@ TEST(DeviceRunReconnect, ADeviceThatDoesNotComeBackEndsTheRunAfterTheTimeout) {
 
 TEST(DeviceRunReconnect, ADifferentDeviceIsNotTakenForTheLostOne) {
   UnpluggableDevice device(100, true, /*return_seed=*/kSeed + 1);  // another serial number
-  const Acquired a = Acquire(device, Options(3000, true));
+  DeviceRunOptions options = Options(3000, true);
+  options.reconnect_timeout = 1200ms;
+  const Acquired a = Acquire(device, options);
   ASSERT_TRUE(a.started) << a.error;
+  EXPECT_NE(a.run.error.find("did not come back"), std::string::npos) << a.run.error;
   EXPECT_NE(a.run.error.find("a different device"), std::string::npos) << a.run.error;
   EXPECT_EQ(a.run.slots, 500u);
   EXPECT_EQ(a.run.reconnects, 0u);
+  EXPECT_GE(device.reopen_calls(), 2);  // it kept waiting for the right one
 }
 
 TEST(DeviceRunReconnect, ATransportThatCannotReopenIsRefusedBeforeAnythingStarts) {

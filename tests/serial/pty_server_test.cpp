@@ -300,6 +300,7 @@ class PortLink {
     std::remove(temporary.c_str());
     return ::symlink(target.c_str(), temporary.c_str()) == 0 && std::rename(temporary.c_str(), path_.c_str()) == 0;
   }
+  void Remove() { std::remove(path_.c_str()); }
   const std::string& path() const { return path_; }
 
  private:
@@ -326,8 +327,10 @@ TEST(PtyServerProcessTest, ReopenFindsTheDeviceAgainAfterItWasUnpluggedAndResume
   EXPECT_EQ(CollectSlots(session, UINT64_MAX, events, /*max_idle_polls=*/10), TransportStatus::kClosed);
   const uint64_t before = session.counters().samples;
 
-  // Not back yet: Reopen gives up after its timeout.
+  // Not back yet (the link names nothing, as udev removes a by-id link on unplug: the freed /dev/pts number
+  // may already belong to another test's terminal): Reopen gives up after its timeout.
   first.reset();
+  link.Remove();
   EXPECT_EQ(transport->Reopen(std::chrono::milliseconds(300)), TransportStatus::kTimeout);
   // Back (a power-cycled device under another pty): the same path reaches it, and the stream resumes.
   testing::ServerProcess second(MAGAV_PTY_SERVER, "ribbon", kSeed);

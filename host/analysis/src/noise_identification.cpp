@@ -357,47 +357,60 @@ std::optional<AlphaEstimate> B1Method(std::span<const double> averages,
 }
 
 
-// The phase of a frequency run, x[0] = 0, x[p + 1] = x[p] + (run[p] - mean), read at positions that
-// never decrease: each cursor is its own running sum, so every reader sees the same values.
-class PhaseCursor {
- public:
-  PhaseCursor(std::span<const double> run, double mean) : run_(run), mean_(mean) {}
-  double At(std::size_t p) {
-    for (; position_ < p; ++position_) x_ = x_ + (run_[position_] - mean_);
-    return x_;
-  }
-
- private:
-  std::span<const double> run_;
-  double mean_;
-  std::size_t position_ = 0;
-  double x_ = 0.0;
-};
-
-// ModToAllanRatio of the phase of a frequency run, without storing the phase.
+// ModToAllanRatio of the phase of a frequency run, x[0] = 0, x[p + 1] = x[p] + (run[p] - mean),
+// without storing the phase: six running sums, at i, i + m, i + 2m (for d_i) and at i + m - 1,
+// i + 2m - 1, i + 3m - 1 (for d_{i+m-1}, the window's leading term), each its own sum from x[0], so
+// every value is the one the stored phase would hold. The trailing term d_{i-1} is d of the
+// previous step.
 std::optional<double> ModToAllanRatioOfRun(std::span<const double> run, double mean, std::size_t m) {
   const std::size_t points = run.size() + 1;
   if (m == 0 || points < 3 * m + 1) return std::nullopt;
   const std::size_t terms = points - 2 * m;  // second differences d_i, i = 0 .. terms-1
-  // Two cursors at i, i + m, i + 2m: one for d_i, one for d_{i+m-1} (the window's leading term).
-  PhaseCursor at[3] = {{run, mean}, {run, mean}, {run, mean}};
-  PhaseCursor ahead[3] = {{run, mean}, {run, mean}, {run, mean}};
-  const auto second_difference = [&](PhaseCursor* x, std::size_t i) {
-    return x[2].At(i + 2 * m) - 2.0 * x[1].At(i + m) + x[0].At(i);
+  const double* y = run.data();
+  const auto phase_at = [&](std::size_t p) {
+    double x = 0.0;
+    for (std::size_t k = 0; k < p; ++k) x = x + (y[k] - mean);
+    return x;
   };
-  double allan_sum = 0.0;
+  // Leading sums at i + m - 1 + (0, m, 2m) once the window is made; first at 0, m, 2m.
+  double e0 = 0.0;
+  double e1 = phase_at(m);
+  double e2 = phase_at(2 * m);
+  // Sums for d_i at i, i + m, i + 2m.
+  double a0 = e0;
+  double a1 = e1;
+  double a2 = e2;
   double window = 0.0;  // sum of d_j over j = i .. i+m-1
+  for (std::size_t i = 0; i < m; ++i) {
+    if (i > 0) {
+      e0 = e0 + (y[i - 1] - mean);
+      e1 = e1 + (y[i + m - 1] - mean);
+      e2 = e2 + (y[i + 2 * m - 1] - mean);
+    }
+    window += e2 - 2.0 * e1 + e0;
+  }
+  double allan_sum = 0.0;
   double mod_sum = 0.0;
-  for (std::size_t i = 0; i < m; ++i) window += second_difference(ahead, i);
   double previous = 0.0;  // d_{i-1}
+  const std::size_t last_windowed = terms - m;  // the last i with a full window
   for (std::size_t i = 0; i < terms; ++i) {
-    const double d = second_difference(at, i);
+    const double d = a2 - 2.0 * a1 + a0;
     allan_sum += d * d;
-    if (i + m <= terms) {
-      if (i > 0) window += second_difference(ahead, i + m - 1) - previous;
+    if (i <= last_windowed) {
+      if (i > 0) {
+        e0 = e0 + (y[i + m - 2] - mean);
+        e1 = e1 + (y[i + 2 * m - 2] - mean);
+        e2 = e2 + (y[i + 3 * m - 2] - mean);
+        window += (e2 - 2.0 * e1 + e0) - previous;
+      }
       mod_sum += window * window;
     }
     previous = d;
+    if (i + 1 < terms) {
+      a0 = a0 + (y[i] - mean);
+      a1 = a1 + (y[i + m] - mean);
+      a2 = a2 + (y[i + 2 * m] - mean);
+    }
   }
   const double allan = allan_sum / static_cast<double>(terms);
   const double mod = mod_sum / (static_cast<double>(m) * static_cast<double>(m) *

@@ -3,6 +3,10 @@
 namespace magav::analysis::detail {
 namespace {
 
+// Two doubles operated on lane by lane (GCC vector extension; SSE2 on x86-64, plain code elsewhere):
+// each lane rounds exactly as the scalar operation would.
+typedef double Pair __attribute__((vector_size(16)));
+
 // Sum of term(t)^2 for t = begin, begin + stride, ... < end, with four independent partial sums
 // (a fixed order: the result does not depend on anything but the data).
 template <typename Term>
@@ -114,14 +118,60 @@ void SuiteBlockTerms(const SuiteCursors& c, uint64_t first, uint64_t count, uint
       mdev[chain] += v[chain] * v[chain];
       v[chain] += d3;
     };
-    for (uint64_t t = 0; t < half; ++t) {
-      step(t, 0);
-      step(t + half, 1);
+    {
+      // The two chains side by side in the two lanes of a vector: the very operations of step(t, 0)
+      // and step(t + half, 1), half the instructions.
+      Pair o = {oadev[0], oadev[1]};
+      Pair h = {ohdev[0], ohdev[1]};
+      Pair md = {mdev[0], mdev[1]};
+      Pair vv = {v[0], v[1]};
+      for (uint64_t t = 0; t < half; ++t) {
+        const Pair a0 = {x0[t], x0[t + half]};
+        const Pair a1 = {x1[t], x1[t + half]};
+        const Pair a2 = {x2[t], x2[t + half]};
+        const Pair a3 = {x3m1[t + 1], x3m1[t + half + 1]};
+        const Pair s0 = a1 - a0;
+        const Pair s1 = a2 - a1;
+        const Pair d2 = s1 - s0;
+        const Pair d3 = (a3 - a0) - 3.0 * s1;
+        o += d2 * d2;
+        h += d3 * d3;
+        md += vv * vv;
+        vv += d3;
+      }
+      oadev[0] = o[0];
+      oadev[1] = o[1];
+      ohdev[0] = h[0];
+      ohdev[1] = h[1];
+      mdev[0] = md[0];
+      mdev[1] = md[1];
+      v[0] = vv[0];
+      v[1] = vv[1];
     }
     for (uint64_t t = 2 * half; t < hadamard_end; ++t) step(t, 1);
-    for (uint64_t t = hadamard_end; t < allan_end; ++t) {
-      const double d2 = second(t);
-      oadev[t & 1] += d2 * d2;
+    // The remaining Allan terms alternate between the two sums (term t to sum t mod 2), named
+    // rather than indexed by t & 1 so that they stay in registers.
+    {
+      double even = oadev[0];
+      double odd = oadev[1];
+      uint64_t t = hadamard_end;
+      if (t < allan_end && (t & 1) != 0) {
+        const double d2 = second(t);
+        odd += d2 * d2;
+        ++t;
+      }
+      for (; t + 2 <= allan_end; t += 2) {
+        const double d2_even = second(t);
+        const double d2_odd = second(t + 1);
+        even += d2_even * d2_even;
+        odd += d2_odd * d2_odd;
+      }
+      if (t < allan_end) {
+        const double d2 = second(t);
+        even += d2 * d2;
+      }
+      oadev[0] = even;
+      oadev[1] = odd;
     }
     if (want_oadev) {
       out.sum[kSuiteOadev] += oadev[0] + oadev[1];

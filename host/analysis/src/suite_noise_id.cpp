@@ -22,21 +22,17 @@ std::vector<std::optional<AlphaEstimate>> IdentifyAtFactor(std::span<const doubl
   if (averaged < kMinB1Points) return found;  // nothing to identify at any dmax
   // m = 1: the averages of blocks of one are the readings themselves (see IdentifyAlpha). Small
   // factors: the averages are made on the fly (no N / m-long copy; reading the run in each of the
-  // three passes costs about what storing and rereading them would). Larger ones: one buffer per
-  // thread for the averages of all its factors, not zeroed (fresh pages are costly: a fault each).
+  // three passes costs about what storing and rereading them would). Larger ones: stored (the
+  // octaves come in `stored`, made in one pass for all), in a buffer that is not zeroed.
   constexpr uint64_t kLargestOnTheFly = 8;
-  thread_local std::unique_ptr<double[]> buffer;
-  thread_local std::size_t capacity = 0;
+  std::unique_ptr<double[]> buffer;
   std::span<const double> points;  // empty: on the fly
   if (m == 1) {
     points = run;
   } else if (!stored.empty()) {
     points = stored;
   } else if (m > kLargestOnTheFly) {
-    if (capacity < averaged) {
-      buffer = std::make_unique_for_overwrite<double[]>(averaged);
-      capacity = averaged;
-    }
+    buffer = std::make_unique_for_overwrite<double[]>(averaged);
     const std::span<double> averages(buffer.get(), averaged);
     detail::BlockAverages(run, m, averages);
     points = averages;
