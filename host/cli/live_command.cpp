@@ -22,6 +22,7 @@
 #include "series_analysis.h"
 #include "sim_options.h"
 #include "tau_selection.h"
+#include "validators.h"
 
 namespace magav::cli {
 namespace {
@@ -213,7 +214,7 @@ void AddAcquisitionOptions(CLI::App& sub, LiveOptions& options) {
                "When the device is lost, wait for it to come back and resume (the gap is recorded)");
   sub.add_option("--reconnect-timeout", options.reconnect_timeout_s,
                  "Seconds to wait for a lost device with --reconnect (default: until Ctrl-C)")
-      ->check(CLI::PositiveNumber);
+      ->check(PositiveNumber());
   sub.add_flag("--quiet", options.quiet, "No progress display");
 }
 
