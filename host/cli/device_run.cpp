@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "interrupt.h"
+#include "magav/report/analysis_report.h"
 
 namespace magav::cli {
 namespace {
@@ -39,15 +40,6 @@ bool SameDevice(const protocol::IdentifyInfo& a, const protocol::IdentifyInfo& b
   return std::equal(std::begin(a.serial_number), std::end(a.serial_number), std::begin(b.serial_number));
 }
 
-std::string SerialText(const protocol::IdentifyInfo& info) {
-  std::string text;
-  for (char c : info.serial_number) {
-    if (c == '\0') break;
-    text += c;
-  }
-  return text;
-}
-
 // The device came back (the transport is open again): checks that it is the same one, sets it up as before
 // and resumes the stream after the slots that passed since the last packet. false with *error otherwise.
 bool ResumeStream(device::DeviceSession& session, DeviceRun* run, Clock::time_point last_packet,
@@ -56,7 +48,7 @@ bool ResumeStream(device::DeviceSession& session, DeviceRun* run, Clock::time_po
   if (!session.Identify(&identity, error)) return false;
   if (!SameDevice(identity, run->identity)) {
     *error = fmt::format("a different device (serial {}) answered, not resuming the stream of {}",
-                         SerialText(identity), SerialText(run->identity));
+                         report::SerialNumber(identity), report::SerialNumber(run->identity));
     return false;
   }
   if (identity.streaming && !session.Stop(error)) return false;

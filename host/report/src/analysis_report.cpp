@@ -38,15 +38,6 @@ ordered_json StatisticJson(const StatisticResult& s) {
   return array;
 }
 
-std::string SerialNumber(const protocol::IdentifyInfo& info) {
-  std::string serial;
-  for (const char c : info.serial_number) {
-    if (c == '\0') break;
-    serial.push_back(c);
-  }
-  return serial;
-}
-
 ordered_json CoefficientJson(const analysis::Coefficient& c) {
   return {{"value", c.value}, {"unit", c.unit}, {"uncertainty", Number(c.uncertainty)}, {"tau_from", c.tau_from},
           {"tau_to", c.tau_to}};
@@ -112,6 +103,15 @@ std::optional<OutputFormat> ParseOutputFormat(std::string_view name) {
   if (name == "csv") return OutputFormat::kCsv;
   if (name == "json") return OutputFormat::kJson;
   return std::nullopt;
+}
+
+std::string SerialNumber(const protocol::IdentifyInfo& info) {
+  std::string serial;
+  for (const char c : info.serial_number) {
+    if (c == '\0') break;
+    serial.push_back(c);
+  }
+  return serial;
 }
 
 void DeriveNoise(AnalysisReport& report) {

@@ -70,6 +70,9 @@ struct AnalysisReport {
 // has points (more terms, the same expectation as adev), else adev, else the first statistic.
 void DeriveNoise(AnalysisReport& report);
 
+// The identity's serial number as text (the NUL-padded field, up to its first NUL).
+std::string SerialNumber(const protocol::IdentifyInfo& info);
+
 std::string FormatTable(const AnalysisReport& report);
 std::string FormatCsv(const AnalysisReport& report);
 std::string FormatJson(const AnalysisReport& report);
